@@ -1,0 +1,30 @@
+cmake_minimum_required(VERSION 3.25)
+project(swesph VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(SWESPH_WERROR "Treat warnings as errors (CI)" OFF)
+option(SWESPH_BUILD_TESTS "Build the test suite" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(netCDF REQUIRED CONFIG)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+
+add_library(swesph_warnings INTERFACE)
+target_compile_options(swesph_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+  $<$<BOOL:${SWESPH_WERROR}>:-Werror>)
+
+add_subdirectory(src)
+
+if(SWESPH_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

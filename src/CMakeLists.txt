@@ -1,0 +1,16 @@
+# The solver library: everything but the command line.
+file(GLOB_RECURSE SWESPH_CORE_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/physics/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/scene/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/reference/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/output/*.cpp)
+add_library(swesph_core STATIC ${SWESPH_CORE_SOURCES})
+target_include_directories(swesph_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(swesph_core PUBLIC Eigen3::Eigen netCDF::netcdf tomlplusplus::tomlplusplus fmt::fmt
+  PRIVATE swesph_warnings)
+target_compile_definitions(swesph_core PUBLIC SWESPH_VERSION="${PROJECT_VERSION}"
+  SWESPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(swesph cli/main.cpp)
+target_link_libraries(swesph PRIVATE swesph_core CLI11::CLI11 swesph_warnings)

@@ -1,0 +1,72 @@
+#include "core/particle_set.hpp"
+
+#include <numeric>
+#include <stdexcept>
+
+namespace swesph {
+
+template <class F> void ParticleSet::for_each_column(F&& f) {
+  for (Eigen::ArrayXd* c : {&position_m, &velocity_m_per_s, &volume, &wetted_area, &depth_m, &smoothing_length_m,
+                            &smoothing_constant, &grad_h_omega, &bed_elevation_m, &acceleration_m_per_s2})
+    f(*c);
+  for (auto& [name, c] : extra_) f(c);
+}
+
+void ParticleSet::resize(std::size_t n) {
+  for_each_column([n](Eigen::ArrayXd& c) { c.conservativeResize(static_cast<Eigen::Index>(n)); });
+  // conservativeResize leaves new entries uninitialised; zero them.
+  for_each_column([this, n](Eigen::ArrayXd& c) {
+    (void)this;
+    for (Eigen::Index i = c.size(); i < static_cast<Eigen::Index>(n); ++i) c[i] = 0.0;
+  });
+}
+
+Eigen::ArrayXd& ParticleSet::register_column(const std::string& name) {
+  auto [it, inserted] = extra_.try_emplace(name, Eigen::ArrayXd::Zero(static_cast<Eigen::Index>(size())));
+  if (!inserted) throw std::logic_error("particle column '" + name + "' registered twice");
+  return it->second;
+}
+
+Eigen::ArrayXd& ParticleSet::column(const std::string& name) {
+  auto it = extra_.find(name);
+  if (it == extra_.end()) throw std::logic_error("no particle column '" + name + "'");
+  return it->second;
+}
+
+void ParticleSet::erase(const std::vector<bool>& remove) {
+  std::vector<std::size_t> keep;
+  keep.reserve(size());
+  for (std::size_t i = 0; i < size(); ++i)
+    if (!remove[i]) keep.push_back(i);
+  if (keep.size() != size()) reorder(keep);
+}
+
+void ParticleSet::reorder(std::span<const std::size_t> permutation) {
+  const auto n = static_cast<Eigen::Index>(permutation.size());
+  for_each_column([&](Eigen::ArrayXd& c) {
+    Eigen::ArrayXd out(n);
+    for (Eigen::Index k = 0; k < n; ++k) out[k] = c[static_cast<Eigen::Index>(permutation[static_cast<std::size_t>(k)])];
+    c = std::move(out);
+  });
+}
+
+void ParticleSet::sort_by_position() {
+  const std::size_t n = size();
+  bool sorted = true;
+  for (std::size_t i = 1; i < n && sorted; ++i) sorted = position_m[static_cast<Eigen::Index>(i - 1)] <= position_m[static_cast<Eigen::Index>(i)];
+  if (sorted) return;
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  for (std::size_t i = 1; i < n; ++i) {  // insertion sort on the index, stable, O(N) when nearly sorted
+    std::size_t key = order[i];
+    std::size_t j = i;
+    while (j > 0 && position_m[static_cast<Eigen::Index>(order[j - 1])] > position_m[static_cast<Eigen::Index>(key)]) {
+      order[j] = order[j - 1];
+      --j;
+    }
+    order[j] = key;
+  }
+  reorder(order);
+}
+
+}  // namespace swesph

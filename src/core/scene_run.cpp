@@ -1,0 +1,145 @@
+#include "core/scene_run.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <fmt/format.h>
+
+#include "core/simulation.hpp"
+#include "output/profile_interpolation.hpp"
+#include "output/profile_writer.hpp"
+#include "reference/scene_reference.hpp"
+
+namespace swesph {
+namespace {
+
+std::span<const double> span_of(const Eigen::ArrayXd& a) { return {a.data(), static_cast<std::size_t>(a.size())}; }
+
+ParticleView view_of(const ParticleSet& p) {
+  return {span_of(p.position_m), span_of(p.volume), span_of(p.depth_m), span_of(p.smoothing_length_m),
+          span_of(p.velocity_m_per_s), span_of(p.bed_elevation_m)};
+}
+
+RecordReport compare(const Simulation& sim, const SceneReference& ref, std::span<const double> chainage,
+                     const ProfileFields& grid) {
+  RecordReport r;
+  r.time_s = sim.time_s();
+  if (!ref.solution || r.time_s > ref.valid_until_s) return r;
+  const Scene& scene = sim.scene();
+  const double g = scene.gravity_m_per_s2, dry = scene.numerics.dry_depth_m;
+  const ParticleSet& p = sim.particles();
+  r.at_particles = compute_error_norms(span_of(p.position_m), span_of(p.depth_m), span_of(p.velocity_m_per_s),
+                                       *ref.solution, r.time_s, dry, g);
+  std::vector<double> grid_velocity = grid.velocity_m_per_s;  // dry nodes: NaN in the file, 0 in the norm
+  for (double& u : grid_velocity)
+    if (std::isnan(u)) u = 0.0;
+  r.on_grid = compute_error_norms(chainage, grid.water_depth_m, grid_velocity, *ref.solution, r.time_s, dry, g);
+  if (ref.shock_threshold_depth_m > 0.0) {
+    r.shock_position_m = shock_position_m(span_of(p.position_m), span_of(p.depth_m), ref.shock_threshold_depth_m);
+    r.exact_shock_position_m = ref.shock_position_m(r.time_s);
+  }
+  if (scene.initial.type == InitialStateType::DamBreak && scene.initial.downstream_depth_m == 0.0) {
+    // Both fronts by the same definition: where the depth falls to the dry threshold.
+    std::vector<double> exact_depth(chainage.size());
+    for (std::size_t k = 0; k < chainage.size(); ++k) exact_depth[k] = ref.solution->at(chainage[k], r.time_s).depth_m;
+    r.front_position_m = front_position_m(span_of(p.position_m), span_of(p.depth_m), dry);
+    r.exact_front_position_m = front_position_m(chainage, exact_depth, dry);
+  }
+  return r;
+}
+
+}  // namespace
+
+std::vector<double> output_chainage(const Scene& scene, double finest_particle_spacing_m) {
+  const double length = scene.channel.length_m;
+  const double spacing = scene.output.grid_spacing_m > 0.0 ? scene.output.grid_spacing_m : finest_particle_spacing_m;
+  const auto intervals = static_cast<std::size_t>(std::ceil(length / spacing - 1e-9));
+  std::vector<double> chainage(intervals + 1);
+  for (std::size_t k = 0; k <= intervals; ++k) chainage[k] = length * static_cast<double>(k) / static_cast<double>(intervals);
+  return chainage;
+}
+
+RunReport run_scene(const Scene& scene, const RunOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  Simulation sim(scene);
+  const SceneReference ref = reference_for(scene);
+  RunReport report;
+  report.scene_name = scene.name;
+  report.reference_name = ref.solution ? ref.solution->name() : "";
+  report.initial_particles = sim.particles().size();
+  report.initial_volume = sim.ledger().initial;
+  report.output = options.output;
+
+  const ParticleSet& p0 = sim.particles();
+  const Eigen::ArrayXd initial_spacing = p0.volume / p0.wetted_area;
+  const std::vector<double> chainage = output_chainage(scene, initial_spacing.minCoeff());
+  report.grid_points = chainage.size();
+  const Eigen::ArrayXd initial_surface = p0.depth_m + p0.bed_elevation_m;
+
+  ProfileWriter writer(options.output, chainage,
+                       {"", scene.source_file, scene.name, ""}, options.overwrite);
+  const auto bed = [&sim](double x) { return sim.bathymetry().elevation_m(x); };
+  const auto width = [&sim](double x) { return sim.section().top_width_m(1.0, x); };
+
+  std::vector<double> times = scene.output.times_s;
+  if (times.empty() || times.back() < scene.duration_s) times.push_back(scene.duration_s);
+  try {
+    for (double t : times) {
+      if (t > sim.time_s()) sim.advance_to(t);
+      const ProfileFields grid = interpolate_profile(chainage, view_of(sim.particles()), scene.numerics.dry_depth_m, bed, width);
+      if (writer.records_written() == 0 || t > sim.time_s() - 1e-12) writer.write_record(sim.time_s(), grid);
+      report.records.push_back(compare(sim, ref, chainage, grid));
+    }
+  } catch (const InstabilityError& e) {
+    report.failure = e.what();
+  }
+  writer.close();
+
+  const ParticleSet& p = sim.particles();
+  report.final_particles = p.size();
+  report.steps = sim.stats().steps;
+  report.final_volume = sim.ledger().current;
+  report.outflow_volume = sim.ledger().outflow;
+  report.relative_volume_imbalance = sim.ledger().relative_imbalance();
+  if (report.steps > 0)
+    report.newton_iterations_per_particle_step = static_cast<double>(sim.stats().newton_iterations) /
+                                                 (static_cast<double>(report.steps) * static_cast<double>(report.initial_particles));
+  report.max_speed_m_per_s = p.velocity_m_per_s.abs().maxCoeff();
+  if (p.size() == static_cast<std::size_t>(initial_surface.size()))
+    report.max_surface_change_m = (p.depth_m + p.bed_elevation_m - initial_surface).abs().maxCoeff();
+  report.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return report;
+}
+
+std::string format_report(const RunReport& r) {
+  std::string s = fmt::format("scene {}: {} particles ({} at the end), {} steps, wall time {:.3f} s\n", r.scene_name,
+                              r.initial_particles, r.final_particles, r.steps, r.wall_time_s);
+  s += fmt::format("volume: initial {:.10g}, now {:.10g}, out {:.6g}; (now + out - initial)/initial = {:.2e}\n",
+                   r.initial_volume, r.final_volume, r.outflow_volume, r.relative_volume_imbalance);
+  s += fmt::format("depth iterations: {:.2f} per particle-step; max |u| {:.3e} m/s\n",
+                   r.newton_iterations_per_particle_step, r.max_speed_m_per_s);
+  if (!r.reference_name.empty()) s += fmt::format("reference: {}\n", r.reference_name);
+  for (const RecordReport& rec : r.records) {
+    if (!rec.at_particles) {
+      s += fmt::format("  t = {:g} s: no reference valid\n", rec.time_s);
+      continue;
+    }
+    const auto line = [](const char* where, const ErrorNorms& n) {
+      return fmt::format("    {:9}: paper L2 depth {:.4f} velocity {:.4f} | RMS depth {:.3e} m | Linf depth {:.3e} m ({} wet points)\n",
+                         where, n.paper_l2_depth, n.paper_l2_velocity, n.rms_depth_m, n.linf_depth_m, n.wet_points);
+    };
+    s += fmt::format("  t = {:g} s\n", rec.time_s) + line("particles", *rec.at_particles) + line("grid", *rec.on_grid);
+    if (rec.shock_position_m)
+      s += fmt::format("    shock at {:.4f} m, exact {:.4f} m, error {:+.4f} m\n", *rec.shock_position_m,
+                       *rec.exact_shock_position_m, *rec.shock_position_m - *rec.exact_shock_position_m);
+    if (rec.front_position_m)
+      s += fmt::format("    front at {:.4f} m, exact {:.4f} m, error {:+.4f} m\n", *rec.front_position_m,
+                       *rec.exact_front_position_m, *rec.front_position_m - *rec.exact_front_position_m);
+  }
+  if (r.max_surface_change_m > 0.0 || r.reference_name.find("still") != std::string::npos)
+    s += fmt::format("max |surface - initial surface| {:.3e} m\n", r.max_surface_change_m);
+  s += fmt::format("output: {}\n", r.output.string());
+  if (r.failure) s += "FAILED: " + *r.failure + "\n";
+  return s;
+}
+
+}  // namespace swesph

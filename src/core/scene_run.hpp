@@ -1,0 +1,47 @@
+// Running a scene end to end: simulate to each output time, write a profile record there, and compare
+// with the scene's analytic solution where it has one (error norms at the particles and on the output
+// grid, shock or front position). The command line is a thin shell around run_scene().
+#pragma once
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "reference/error_norms.hpp"
+#include "scene/scene.hpp"
+
+namespace swesph {
+
+struct RecordReport {
+  double time_s = 0.0;
+  std::optional<ErrorNorms> at_particles, on_grid;  // absent: no reference valid at this time
+  std::optional<double> shock_position_m, exact_shock_position_m;
+  std::optional<double> front_position_m, exact_front_position_m;
+};
+
+struct RunReport {
+  std::string scene_name, reference_name;
+  std::size_t initial_particles = 0, final_particles = 0, grid_points = 0;
+  long long steps = 0;
+  double wall_time_s = 0.0;
+  double initial_volume = 0.0, final_volume = 0.0, outflow_volume = 0.0, relative_volume_imbalance = 0.0;
+  double newton_iterations_per_particle_step = 0.0;
+  double max_surface_change_m = 0.0, max_speed_m_per_s = 0.0;  // over the final particles (still water)
+  std::vector<RecordReport> records;
+  std::filesystem::path output;
+  std::optional<std::string> failure;  // an instability diagnosis; the records before it were written
+};
+
+struct RunOptions {
+  std::filesystem::path output;  // netCDF profile file
+  bool overwrite = false;
+};
+
+RunReport run_scene(const Scene& scene, const RunOptions& options);
+
+// Output chainage: 0 .. length at the case's grid spacing (default: the finest initial particle spacing).
+std::vector<double> output_chainage(const Scene& scene, double finest_particle_spacing_m);
+
+std::string format_report(const RunReport& report);
+
+}  // namespace swesph

@@ -1,0 +1,134 @@
+#include "core/simulation.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+
+#include "core/initial_state.hpp"
+#include "physics/ghost_walls.hpp"
+#include "physics/momentum_equation.hpp"
+
+namespace swesph {
+
+Simulation::Simulation(Scene scene)
+    : scene_(std::move(scene)),
+      section_(make_cross_section(scene_.channel)),
+      bathymetry_(scene_.bed),
+      kernel_(scene_.particles.kernel) {
+  if (scene_.friction) friction_.emplace(*scene_.friction, scene_.gravity_m_per_s2);
+  summation_.relative_tolerance = scene_.numerics.depth_tolerance;
+  summation_.max_iterations = scene_.numerics.max_depth_iterations;
+  const auto bed = [this](double x) { return bathymetry_.elevation_m(x); };
+  particles_ = place_particles(scene_, *section_, initial_depth_profile(scene_, bed), bed);
+  // Each particle's initial smoothing length: the reference for the smoothing-length cap.
+  particles_.register_column("reference_length_m") = particles_.smoothing_length_m;
+  compute_rates();
+  ledger_.initial = ledger_.current = total_volume();
+}
+
+double Simulation::total_volume() const {
+  double sum = 0.0;  // Kahan-free is enough: volumes are summed once per record, ~1e-16 relative each
+  for (Eigen::Index i = 0; i < particles_.volume.size(); ++i) sum += particles_.volume[i];
+  return sum;
+}
+
+void Simulation::compute_rates() {
+  WallSet walls{scene_.channel.left == BoundaryType::Wall, scene_.channel.right == BoundaryType::Wall,
+                scene_.channel.length_m};
+  NeighbourCloud cloud = build_neighbour_cloud(particles_, walls);
+  const bool bed_coupled = scene_.numerics.surface_gradient == SurfaceGradient::SurfaceDatum &&
+                           scene_.bed.shape != BedShape::Flat;
+  if (bed_coupled) refresh_ghost_fields(cloud, particles_);  // the previous areas start the iteration
+  const SummationStats s = sum_wetted_area(particles_, cloud, kernel_, *section_,
+                                           particles_.column("reference_length_m"), summation_, bed_coupled);
+  stats_.summation_passes += s.passes;
+  stats_.newton_iterations += s.newton_iterations;
+  stats_.capped_particles += s.capped_particles;
+  for (Eigen::Index i = 0; i < particles_.wetted_area.size(); ++i)
+    particles_.depth_m[i] = section_->depth_m(particles_.wetted_area[i], particles_.position_m[i]);
+  refresh_ghost_fields(cloud, particles_);
+  compute_accelerations(particles_, cloud, kernel_, *section_,
+                        MomentumTerms{scene_.gravity_m_per_s2, scene_.viscosity, scene_.numerics.surface_gradient});
+}
+
+double Simulation::stable_time_step_s() const {
+  double dt = std::numeric_limits<double>::infinity();
+  const double g = scene_.gravity_m_per_s2;
+  for (Eigen::Index i = 0; i < particles_.depth_m.size(); ++i) {
+    const double speed = std::sqrt(g * particles_.depth_m[i]) + std::abs(particles_.velocity_m_per_s[i]);
+    dt = std::min(dt, particles_.smoothing_length_m[i] / speed);
+  }
+  return scene_.numerics.cfl * dt;
+}
+
+void Simulation::step(double dt) {
+  ParticleSet& p = particles_;
+  const auto kick = [&] {
+    p.velocity_m_per_s += 0.5 * dt * p.acceleration_m_per_s2;
+    if (friction_) friction_->apply(p, *section_, 0.5 * dt);
+  };
+  kick();
+  p.position_m += dt * p.velocity_m_per_s;
+  for (Eigen::Index i = 0; i < p.position_m.size(); ++i) p.bed_elevation_m[i] = bathymetry_.elevation_m(p.position_m[i]);
+  remove_outflow();
+  p.sort_by_position();
+  compute_rates();
+  kick();
+  time_s_ += dt;
+  ++stats_.steps;
+  stats_.min_dt_s = stats_.steps == 1 ? dt : std::min(stats_.min_dt_s, dt);
+  stats_.max_dt_s = std::max(stats_.max_dt_s, dt);
+}
+
+void Simulation::remove_outflow() {
+  const double length = scene_.channel.length_m;
+  std::vector<bool> leaving(particles_.size(), false);
+  bool any = false;
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    const double x = particles_.position_m[static_cast<Eigen::Index>(i)];
+    const bool out = (scene_.channel.right == BoundaryType::FreeOutfall && x > length) ||
+                     (scene_.channel.left == BoundaryType::FreeOutfall && x < 0.0);
+    if (out) {
+      leaving[i] = any = true;
+      ledger_.outflow += particles_.volume[static_cast<Eigen::Index>(i)];
+      ++stats_.particles_removed;
+    }
+  }
+  if (any) particles_.erase(leaving);
+  if (particles_.size() == 0) throw InstabilityError(fmt::format("t = {:.6g} s: every particle has left the channel", time_s_));
+}
+
+void Simulation::check_state() const {
+  const ParticleSet& p = particles_;
+  for (Eigen::Index i = 0; i < p.position_m.size(); ++i) {
+    const double fields[] = {p.position_m[i], p.velocity_m_per_s[i], p.depth_m[i], p.acceleration_m_per_s2[i]};
+    const char* names[] = {"position", "velocity", "depth", "acceleration"};
+    for (int f = 0; f < 4; ++f)
+      if (!std::isfinite(fields[f]))
+        throw InstabilityError(fmt::format(
+            "unstable at t = {:.6g} s, step {}: particle {} near x = {:.6g} m has a non-finite {} "
+            "(depth {:.6g} m, velocity {:.6g} m/s); try a smaller numerics.cfl or more artificial viscosity",
+            time_s_, stats_.steps, i, p.position_m[i], names[f], p.depth_m[i], p.velocity_m_per_s[i]));
+    if (p.depth_m[i] <= 0.0)
+      throw InstabilityError(fmt::format("unstable at t = {:.6g} s: particle {} at x = {:.6g} m has depth {:.6g} m",
+                                         time_s_, i, p.position_m[i], p.depth_m[i]));
+  }
+}
+
+void Simulation::advance_to(double end_time_s, const std::function<void(const Simulation&)>& on_step) {
+  const double tiny = 1e-12 * std::max(1.0, end_time_s);
+  while (time_s_ < end_time_s - tiny) {
+    double dt = stable_time_step_s();
+    if (!(dt > 1e-12 * scene_.duration_s))
+      throw InstabilityError(fmt::format("unstable at t = {:.6g} s: the time step fell to {:.3g} s", time_s_, dt));
+    // Land on end_time_s exactly; avoid a sliver of a step just before it.
+    if (time_s_ + dt > end_time_s - tiny) dt = end_time_s - time_s_;
+    else if (time_s_ + 1.5 * dt > end_time_s) dt = 0.5 * (end_time_s - time_s_);
+    step(dt);
+    check_state();
+    if (on_step) on_step(*this);
+  }
+  time_s_ = std::max(time_s_, end_time_s);
+  ledger_.current = total_volume();
+}
+
+}  // namespace swesph

@@ -1,0 +1,82 @@
+// The simulation: the scene's model (only what it asked for), the particles, and leap-frog time
+// stepping (kick-drift-kick, velocities at half steps) under the CFL limit
+//   dt = CFL * min_i l_i / (c_i + |u_i|),  c = sqrt(g d),
+// shortened to land exactly on output times. Rates (depth summation, accelerations) are computed by
+// compute_rates(), a function of the particle state only; friction is applied semi-implicitly at each
+// half kick. A free-outfall end removes the particles that leave and books their volume.
+#pragma once
+#include <functional>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "core/particle_set.hpp"
+#include "physics/bathymetry.hpp"
+#include "physics/cross_section.hpp"
+#include "physics/kernel.hpp"
+#include "physics/manning_friction.hpp"
+#include "physics/wetted_area_summation.hpp"
+#include "scene/scene.hpp"
+
+namespace swesph {
+
+// A run that went unstable: what blew up, where and when.
+class InstabilityError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct VolumeLedger {
+  double initial = 0.0;   // m^3 (m^2 per unit width)
+  double outflow = 0.0;   // left through open ends
+  double current = 0.0;
+  double relative_imbalance() const { return (current + outflow - initial) / initial; }
+};
+
+struct RunStats {
+  long long steps = 0;
+  long long newton_iterations = 0;
+  long long summation_passes = 0;
+  long long capped_particles = 0;
+  long long particles_removed = 0;
+  double min_dt_s = 0.0, max_dt_s = 0.0;
+};
+
+class Simulation {
+ public:
+  explicit Simulation(Scene scene);
+
+  // Advance to end_time_s (<= duration), calling on_step after each step.
+  void advance_to(double end_time_s, const std::function<void(const Simulation&)>& on_step = {});
+  void compute_rates();  // depths and accelerations of the current state
+
+  const Scene& scene() const { return scene_; }
+  const ParticleSet& particles() const { return particles_; }
+  ParticleSet& particles() { return particles_; }
+  const CrossSection& section() const { return *section_; }
+  const Bathymetry& bathymetry() const { return bathymetry_; }
+  double time_s() const { return time_s_; }
+  const VolumeLedger& ledger() const { return ledger_; }
+  const RunStats& stats() const { return stats_; }
+  double stable_time_step_s() const;
+
+ private:
+  void step(double dt);
+  void remove_outflow();
+  void check_state() const;
+  double total_volume() const;
+
+  Scene scene_;
+  std::unique_ptr<CrossSection> section_;
+  Bathymetry bathymetry_;
+  Kernel kernel_;
+  std::optional<ManningFriction> friction_;  // absent: frictionless, nothing built
+  SummationSettings summation_;
+  ParticleSet particles_;
+  double time_s_ = 0.0;
+  VolumeLedger ledger_;
+  RunStats stats_;
+};
+
+}  // namespace swesph

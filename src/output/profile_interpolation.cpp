@@ -1,0 +1,121 @@
+// Shepard-normalised SPH interpolation of particle depth and velocity onto chainage points (see the header for
+// the formulas). Neighbours of a point are found by binary search on the sorted particle positions within the
+// largest support 2 * max_j l_j, then each particle's own support 2 l_j decides whether it contributes.
+#include "output/profile_interpolation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace swesph {
+
+namespace {
+
+// 1D cubic spline kernel W(r, l) = (2/(3l)) {1 - 1.5q^2 + 0.75q^3, q < 1; 0.25(2-q)^3, 1 <= q < 2; 0}, q = |r|/l.
+// Kept local so that the output does not depend on physics/kernel.hpp (owned elsewhere); it must stay the same
+// kernel as the solver's cubic spline for the interpolant to match the solver's own summation.
+double cubic_spline_kernel(double distance_m, double smoothing_length_m) {
+  const double q = std::abs(distance_m) / smoothing_length_m;
+  const double normalisation = 2.0 / (3.0 * smoothing_length_m);
+  if (q < 1.0) return normalisation * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+  if (q < 2.0) {
+    const double two_minus_q = 2.0 - q;
+    return normalisation * 0.25 * two_minus_q * two_minus_q * two_minus_q;
+  }
+  return 0.0;
+}
+
+constexpr double kernel_support_in_smoothing_lengths = 2.0;
+
+void validate(const ParticleView& particles) {
+  const std::size_t count = particles.position_m.size();
+  if (particles.volume.size() != count || particles.depth_m.size() != count ||
+      particles.smoothing_length_m.size() != count || particles.velocity_m_per_s.size() != count ||
+      (!particles.bed_elevation_m.empty() && particles.bed_elevation_m.size() != count)) {
+    throw std::invalid_argument("interpolate_profile: particle columns differ in length (position " +
+                                std::to_string(count) + ", volume " + std::to_string(particles.volume.size()) +
+                                ", depth " + std::to_string(particles.depth_m.size()) + ", smoothing length " +
+                                std::to_string(particles.smoothing_length_m.size()) + ", velocity " +
+                                std::to_string(particles.velocity_m_per_s.size()) + ")");
+  }
+  // O(particles), negligible next to the sums; an unsorted input would silently drop neighbours otherwise.
+  if (!std::is_sorted(particles.position_m.begin(), particles.position_m.end())) {
+    throw std::invalid_argument("interpolate_profile: particles must be sorted by position");
+  }
+  for (std::size_t j = 0; j < count; ++j) {
+    if (!(particles.smoothing_length_m[j] > 0.0)) {
+      throw std::invalid_argument("interpolate_profile: particle " + std::to_string(j) + " at x = " +
+                                  std::to_string(particles.position_m[j]) + " m has smoothing length " +
+                                  std::to_string(particles.smoothing_length_m[j]) + " m (must be > 0)");
+    }
+  }
+}
+
+}  // namespace
+
+ProfileFields interpolate_profile(std::span<const double> chainage_m, const ParticleView& particles,
+                                  double dry_depth_m, const std::function<double(double)>& bed_elevation_at,
+                                  const std::function<double(double)>& width_at) {
+  validate(particles);
+  const std::size_t point_count = chainage_m.size();
+  constexpr double not_a_number = std::numeric_limits<double>::quiet_NaN();
+
+  ProfileFields fields;
+  fields.water_depth_m.assign(point_count, 0.0);
+  fields.water_surface_elevation_m.assign(point_count, not_a_number);
+  fields.bed_elevation_m.resize(point_count);
+  fields.velocity_m_per_s.assign(point_count, not_a_number);
+  fields.discharge_m3_per_s.assign(point_count, not_a_number);
+  fields.wet.assign(point_count, 0);
+
+  const auto positions = particles.position_m;
+  const double largest_support_m =
+      positions.empty() ? 0.0
+                        : kernel_support_in_smoothing_lengths *
+                              *std::max_element(particles.smoothing_length_m.begin(),
+                                                particles.smoothing_length_m.end());
+
+  for (std::size_t i = 0; i < point_count; ++i) {
+    const double x = chainage_m[i];
+    fields.bed_elevation_m[i] = bed_elevation_at(x);
+
+    // Only particles within the largest support can reach x; each then is tested against its own support.
+    const auto first = std::lower_bound(positions.begin(), positions.end(), x - largest_support_m);
+    const auto last = std::upper_bound(first, positions.end(), x + largest_support_m);
+
+    double weight_sum = 0.0;           // sum_j (V_j/d_j) W, dimensionless (times width for m^3 volumes)
+    double weighted_depth_sum = 0.0;   // sum_j (V_j/d_j) d_j W, or of the surface d_j + z_j when beds are given
+    double weighted_velocity_sum = 0.0;
+    for (auto it = first; it != last; ++it) {
+      const auto j = static_cast<std::size_t>(it - positions.begin());
+      const double depth_j = particles.depth_m[j];
+      // A particle without positive depth has no defined footprint V/d; it carries no water to interpolate.
+      if (!(depth_j > 0.0)) continue;
+      const double kernel = cubic_spline_kernel(x - positions[j], particles.smoothing_length_m[j]);
+      if (kernel == 0.0) continue;
+      const double weight = particles.volume[j] / depth_j * kernel;
+      weight_sum += weight;
+      const double bed_j = particles.bed_elevation_m.empty() ? 0.0 : particles.bed_elevation_m[j];
+      weighted_depth_sum += weight * (depth_j + bed_j);
+      weighted_velocity_sum += weight * particles.velocity_m_per_s[j];
+    }
+    if (!(weight_sum > 0.0)) continue;  // no particle within support: dry
+
+    const double bed_here = particles.bed_elevation_m.empty() ? 0.0 : fields.bed_elevation_m[i];
+    const double depth = weighted_depth_sum / weight_sum - bed_here;
+    if (depth < dry_depth_m) continue;  // too shallow to report a meaningful velocity: dry
+
+    const double velocity = weighted_velocity_sum / weight_sum;
+    fields.water_depth_m[i] = depth;
+    fields.water_surface_elevation_m[i] = depth + fields.bed_elevation_m[i];
+    fields.velocity_m_per_s[i] = velocity;
+    fields.discharge_m3_per_s[i] = depth * width_at(x) * velocity;
+    fields.wet[i] = 1;
+  }
+  return fields;
+}
+
+}  // namespace swesph

@@ -1,0 +1,50 @@
+// SPH interpolation of particle fields onto fixed chainage points, for the profile output.
+//
+// The plain SPH summation sum_j V_j W(x - x_j, l_j) / B(x) underestimates depth wherever the kernel is truncated
+// (wet/dry fronts, walls), so depth and velocity use the Shepard-normalised interpolant, with the particle's
+// footprint V_j/d_j (m, or m^2 for a channel of width B) as its quadrature weight:
+//     depth(x)    = sum_j (V_j/d_j) d_j W(x - x_j, l_j) / sum_j (V_j/d_j) W(x - x_j, l_j)
+//     velocity(x) = sum_j (V_j/d_j) u_j W(x - x_j, l_j) / sum_j (V_j/d_j) W(x - x_j, l_j)
+// W is the 1D cubic spline with support 2l. A point with no particle within support, or with interpolated depth
+// below the dry threshold, is dry: depth 0, wet 0, and surface, velocity and discharge NaN (written as _FillValue).
+// Bed elevation is always filled; surface = depth + bed; discharge = depth * width * velocity.
+#pragma once
+#include <functional>
+#include <span>
+#include <vector>
+
+namespace swesph {
+
+// Read-only view of the particle columns the interpolation needs; all spans have the same length and the
+// particles are sorted by position (the neighbour search is a binary search).
+struct ParticleView {
+  std::span<const double> position_m;
+  std::span<const double> volume;              // m^3 (channel of width B), or m^2 per unit width
+  std::span<const double> depth_m;
+  std::span<const double> smoothing_length_m;
+  std::span<const double> velocity_m_per_s;    // positive downstream (increasing chainage)
+  // Bed elevation at each particle (m). When given, the water SURFACE d_j + z_j is interpolated and the
+  // depth at a point is that surface minus the bed there: the surface is smooth where the bed steps.
+  std::span<const double> bed_elevation_m = {};
+};
+
+// Fields at the chainage points, one entry per point, in the order of the chainage given.
+struct ProfileFields {
+  std::vector<double> water_depth_m;              // 0 at dry points
+  std::vector<double> water_surface_elevation_m;  // NaN at dry points
+  std::vector<double> bed_elevation_m;            // always filled
+  std::vector<double> velocity_m_per_s;           // NaN at dry points
+  std::vector<double> discharge_m3_per_s;         // NaN at dry points; m^2/s for unit width (width_at == 1)
+  std::vector<signed char> wet;                   // 1 wet, 0 dry
+};
+
+// Interpolates the particle fields onto chainage_m (m, any order). dry_depth_m is the depth (m) below which a
+// point counts as dry; bed_elevation_at and width_at give the bed elevation (m) and the channel width (m; 1 for
+// unit width) at a chainage. Cost O(points log particles + points * neighbours).
+// Throws std::invalid_argument if the particle columns differ in length, the particles are not sorted by
+// position, or a smoothing length is not positive.
+ProfileFields interpolate_profile(std::span<const double> chainage_m, const ParticleView& particles,
+                                  double dry_depth_m, const std::function<double(double)>& bed_elevation_at,
+                                  const std::function<double(double)>& width_at);
+
+}  // namespace swesph

@@ -1,0 +1,67 @@
+#include "physics/ghost_walls.hpp"
+
+#include <algorithm>
+
+#include "physics/kernel.hpp"
+
+namespace swesph {
+namespace {
+
+// Real particle i needs a ghost if some real k interacts with it across the wall:
+// (x_i - x_w) + (x_k - x_w) < 2 max(l_i, l_k). With l_wall = max l over particles whose own support
+// reaches the wall, x_i - x_w < 2 max(l_i, l_wall) is sufficient.
+template <class Distance>
+std::vector<std::size_t> ghost_sources(const ParticleSet& p, Distance distance_to_wall) {
+  const double reach = Kernel::support_factor;
+  double l_wall = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double l = p.smoothing_length_m[static_cast<Eigen::Index>(i)];
+    if (distance_to_wall(i) < reach * l) l_wall = std::max(l_wall, l);
+  }
+  std::vector<std::size_t> sources;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double l = p.smoothing_length_m[static_cast<Eigen::Index>(i)];
+    if (distance_to_wall(i) < reach * std::max(l, l_wall)) sources.push_back(i);
+  }
+  return sources;
+}
+
+}  // namespace
+
+NeighbourCloud build_neighbour_cloud(const ParticleSet& p, const WallSet& walls) {
+  const auto x = [&](std::size_t i) { return p.position_m[static_cast<Eigen::Index>(i)]; };
+  std::vector<std::size_t> left, right;
+  if (walls.left) left = ghost_sources(p, [&](std::size_t i) { return x(i); });
+  if (walls.right) right = ghost_sources(p, [&](std::size_t i) { return walls.length_m - x(i); });
+
+  NeighbourCloud c;
+  const std::size_t n = p.size();
+  const auto add = [&](std::size_t s, double position, double sign) {
+    c.source.push_back(s);
+    c.position_m.push_back(position);
+    c.velocity_sign.push_back(sign);
+    c.volume.push_back(p.volume[static_cast<Eigen::Index>(s)]);
+  };
+  // Left ghosts in ascending position are the mirrors of the sources taken in reverse order.
+  for (auto s = left.rbegin(); s != left.rend(); ++s) add(*s, -x(*s), -1.0);
+  c.first_real = c.size();
+  c.real_count = n;
+  for (std::size_t i = 0; i < n; ++i) add(i, x(i), 1.0);
+  for (auto s = right.rbegin(); s != right.rend(); ++s) add(*s, 2.0 * walls.length_m - x(*s), -1.0);
+  return c;
+}
+
+void refresh_ghost_fields(NeighbourCloud& c, const ParticleSet& p) {
+  const auto fill = [&](std::vector<double>& out, const Eigen::ArrayXd& column, bool is_velocity) {
+    out.resize(c.size());
+    for (std::size_t k = 0; k < c.size(); ++k)
+      out[k] = column[static_cast<Eigen::Index>(c.source[k])] * (is_velocity ? c.velocity_sign[k] : 1.0);
+  };
+  fill(c.velocity_m_per_s, p.velocity_m_per_s, true);
+  fill(c.wetted_area, p.wetted_area, false);
+  fill(c.smoothing_length_m, p.smoothing_length_m, false);
+  fill(c.grad_h_omega, p.grad_h_omega, false);
+  fill(c.bed_elevation_m, p.bed_elevation_m, false);
+}
+
+}  // namespace swesph

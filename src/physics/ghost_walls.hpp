@@ -1,0 +1,34 @@
+// Ghost-particle walls: each real particle near a wall at x_w is mirrored to x_g = 2 x_w - x_i with
+// u_g = -u_i (the wall-normal velocity reverses); volume, wetted area, smoothing length, grad-h factor
+// and bed elevation are copied. Ghosts take part in every sum and are never integrated.
+// The result is the "neighbour cloud": left ghosts, the real particles, right ghosts, in ascending
+// position order, so the neighbours of any point form one contiguous index range.
+#pragma once
+#include <vector>
+
+#include "core/particle_set.hpp"
+
+namespace swesph {
+
+struct NeighbourCloud {
+  std::vector<double> position_m, velocity_m_per_s, volume, wetted_area, smoothing_length_m, grad_h_omega,
+      bed_elevation_m;
+  std::vector<std::size_t> source;  // the real particle each cloud entry is (or mirrors)
+  std::vector<double> velocity_sign;  // +1 for real particles, -1 for ghosts
+  std::size_t first_real = 0;  // cloud index of real particle 0
+  std::size_t real_count = 0;
+  std::size_t size() const { return position_m.size(); }
+};
+
+struct WallSet {
+  bool left = true;   // wall at x = 0
+  bool right = true;  // wall at x = length
+  double length_m = 0.0;
+};
+
+// Build the cloud for the current particles. Only positions and volumes matter for the depth
+// summation; call refresh_ghost_fields() after the depths are known to copy the rest to the ghosts.
+NeighbourCloud build_neighbour_cloud(const ParticleSet& particles, const WallSet& walls);
+void refresh_ghost_fields(NeighbourCloud& cloud, const ParticleSet& particles);
+
+}  // namespace swesph

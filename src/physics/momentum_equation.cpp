@@ -1,0 +1,79 @@
+#include "physics/momentum_equation.hpp"
+
+#include <cmath>
+
+#include "physics/neighbour_search.hpp"
+
+namespace swesph {
+
+void compute_accelerations(ParticleSet& p, const NeighbourCloud& c, const Kernel& kernel,
+                           const CrossSection& section, const MomentumTerms& terms) {
+  const double g = terms.gravity_m_per_s2;
+  const std::size_t n = c.size();
+  // Per cloud entry: P/(Omega A^2) and the depth and wave speed the viscosity needs.
+  std::vector<double> pressure_factor(n), wave_speed(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    const double area = c.wetted_area[j];
+    const double depth = section.depth_m(area, c.position_m[j]);
+    pressure_factor[j] = g * section.hydrostatic_thrust_m3(depth, c.position_m[j]) /
+                         (c.grad_h_omega[j] * area * area);
+    wave_speed[j] = std::sqrt(g * depth);
+  }
+  const auto ranges = interaction_ranges(c.position_m, c.smoothing_length_m, c.first_real, c.real_count);
+  const bool viscous = terms.viscosity.has_value();
+  const SurfaceGradient form = terms.surface_gradient;
+  const double alpha = viscous ? terms.viscosity->alpha : 0.0;
+  const double beta = viscous ? terms.viscosity->beta : 0.0;
+
+  for (std::size_t k = 0; k < c.real_count; ++k) {
+    const std::size_t i = c.first_real + k;
+    const double xi = c.position_m[i], li = c.smoothing_length_m[i], ui = c.velocity_m_per_s[i];
+    const double zi = c.bed_elevation_m[i];
+    const double width_i = section.top_width_m(section.depth_m(c.wetted_area[i], xi), xi);
+    const double eta_i = section.depth_m(c.wetted_area[i], xi) + zi;
+    double pressure = 0.0, bed_sum = 0.0, bed_norm = 0.0, viscosity = 0.0;
+    for (std::size_t j = ranges[k].begin; j < ranges[k].end; ++j) {
+      if (j == i) continue;
+      const double r = xi - c.position_m[j];
+      const double lj = c.smoothing_length_m[j];
+      const double grad_i = kernel.gradient(r, li);  // zero outside the support
+      const double grad_j = kernel.gradient(r, lj);
+      if (grad_i == 0.0 && grad_j == 0.0) continue;
+      const double vj = c.volume[j];
+      const double spacing_j = vj / c.wetted_area[j];  // V_j / A_j, the particle's length (m)
+      const double dz = c.bed_elevation_m[j] - zi;
+      switch (form) {
+        case SurfaceGradient::SurfaceDatum: {
+          const double mass = vj + spacing_j * width_i * dz;
+          pressure += mass * (pressure_factor[i] * grad_i + pressure_factor[j] * grad_j);
+          break;
+        }
+        case SurfaceGradient::BedGradient:
+          pressure += vj * (pressure_factor[i] * grad_i + pressure_factor[j] * grad_j);
+          bed_sum += spacing_j * dz * grad_i;
+          break;
+        case SurfaceGradient::Difference: {
+          const double eta_j = section.depth_m(c.wetted_area[j], c.position_m[j]) + c.bed_elevation_m[j];
+          bed_sum += spacing_j * (eta_j - eta_i) * grad_i;
+          break;
+        }
+      }
+      bed_norm += spacing_j * (c.position_m[j] - xi) * grad_i;
+      if (viscous) {
+        const double u_ij = ui - c.velocity_m_per_s[j];
+        if (u_ij * r < 0.0) {
+          const double l_mean = 0.5 * (li + lj);
+          const double mu = l_mean * u_ij * r / (r * r + 0.01 * l_mean * l_mean);
+          const double c_mean = 0.5 * (wave_speed[i] + wave_speed[j]);
+          const double area_mean = 0.5 * (c.wetted_area[i] + c.wetted_area[j]);
+          const double pi_ij = (-alpha * c_mean * mu + beta * mu * mu) / area_mean;
+          viscosity += vj * pi_ij * 0.5 * (grad_i + grad_j);
+        }
+      }
+    }
+    const double bed_slope = bed_norm != 0.0 ? bed_sum / bed_norm : 0.0;
+    p.acceleration_m_per_s2[static_cast<Eigen::Index>(k)] = -pressure - g * bed_slope - viscosity;
+  }
+}
+
+}  // namespace swesph

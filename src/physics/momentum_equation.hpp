@@ -1,0 +1,40 @@
+// The momentum equation in Lagrangian, non-conservative form:  Du/Dt = -g d(eta)/dx - g S_f + Pi,
+// eta = d + z. Friction is applied semi-implicitly by the integrator (manning_friction.hpp); this file
+// gives the explicit rates. Surface gradient, three forms (numerics.surface_gradient):
+//   surface_datum (default): the momentum-conserving SPH pressure form (Rodriguez-Paz & Bonet 2005,
+//     grad-h) with each neighbour's water column measured from i's own bed, m_ij = V_j + (V_j/A_j) B (z_j - z_i),
+//     the same masses as the depth summation (wetted_area_summation.hpp), P = g I1(A):
+//       a_i = -sum_j m_ij [ P_i/(Omega_i A_i^2) W'_ij(l_i) + P_j/(Omega_j A_j^2) W'_ij(l_j) ]  ~ -g eta'
+//     Over a flat bed m_ij = V_j: exactly momentum-conserving. In still water on a uniform lattice
+//     m_ij = B (eta - z_i) dx is the same for every neighbour j, so the sum vanishes by symmetry: exactly
+//     well-balanced, over a step as over a bump. No separate bed term.
+//   bed_gradient: plain masses V_j plus a first-order-corrected bed slope from the particles' own bed
+//       a_i^z = -g sum_j (V_j/A_j)(z_j - z_i) W'_ij / sum_j (V_j/A_j)(x_j - x_i) W'_ij
+//     conservative over flat beds, not well-balanced (kept to measure the trade-off).
+//   difference: a_i = -g sum_j (V_j/A_j)(eta_j - eta_i) W'_ij / sum_j (V_j/A_j)(x_j - x_i) W'_ij,
+//     exactly well-balanced but not momentum-conserving: shocks travel at the wrong speed.
+// Monaghan artificial viscosity, approaching pairs only (u_ij x_ij < 0):
+//   a_i^v = -sum_j V_j Pi_ij Wbar'_ij,  Pi_ij = (-alpha cbar mu_ij + beta mu_ij^2)/Abar,
+//   mu_ij = lbar u_ij x_ij/(x_ij^2 + 0.01 lbar^2), c = sqrt(g d).
+#pragma once
+#include <optional>
+
+#include "core/particle_set.hpp"
+#include "physics/cross_section.hpp"
+#include "physics/ghost_walls.hpp"
+#include "physics/kernel.hpp"
+#include "scene/scene.hpp"
+
+namespace swesph {
+
+struct MomentumTerms {
+  double gravity_m_per_s2 = 9.81;
+  std::optional<ViscositySpec> viscosity;  // absent: no artificial viscosity
+  SurfaceGradient surface_gradient = SurfaceGradient::SurfaceDatum;
+};
+
+// Writes particles.acceleration_m_per_s2. The cloud must hold refreshed ghost fields.
+void compute_accelerations(ParticleSet& particles, const NeighbourCloud& cloud, const Kernel& kernel,
+                           const CrossSection& section, const MomentumTerms& terms);
+
+}  // namespace swesph

@@ -1,0 +1,53 @@
+#include "physics/neighbour_search.hpp"
+
+#include <algorithm>
+
+#include "physics/kernel.hpp"
+
+namespace swesph {
+
+IndexRange range_within(std::span<const double> x, double centre, double radius, IndexRange hint) {
+  const std::size_t n = x.size();
+  std::size_t lo = std::min(hint.begin, n), hi = std::min(std::max(hint.end, lo), n);
+  while (lo > 0 && centre - x[lo - 1] < radius) --lo;
+  while (lo < n && centre - x[lo] >= radius) ++lo;
+  if (hi < lo) hi = lo;
+  while (hi < n && x[hi] - centre < radius) ++hi;
+  while (hi > lo && x[hi - 1] - centre >= radius) --hi;
+  return {lo, hi};
+}
+
+std::vector<IndexRange> interaction_ranges(std::span<const double> x, std::span<const double> l,
+                                           std::size_t first, std::size_t count) {
+  const std::size_t n = x.size();
+  // Own-support ranges of every entry.
+  std::vector<IndexRange> own(n);
+  IndexRange hint{0, 0};
+  for (std::size_t j = 0; j < n; ++j) own[j] = hint = range_within(x, x[j], Kernel::support_factor * l[j], hint);
+  // Entry i lies in own[j] for j in [first j with own[j].end > i, last j with own[j].begin <= i].
+  // Prefix maxima of end and suffix minima of begin are monotone, so two pointers find both bounds.
+  std::vector<IndexRange> out(count);
+  std::size_t left = 0;
+  std::size_t prefix_max_end = own.empty() ? 0 : own[0].end;
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::size_t i = first + k;
+    while (left < i && prefix_max_end <= i) {
+      ++left;
+      prefix_max_end = std::max(prefix_max_end, own[left].end);
+    }
+    out[k].begin = std::min(own[i].begin, left);
+  }
+  std::size_t right = n == 0 ? 0 : n - 1;
+  std::size_t suffix_min_begin = own.empty() ? 0 : own[right].begin;
+  for (std::size_t k = count; k-- > 0;) {
+    const std::size_t i = first + k;
+    while (right > i && suffix_min_begin > i) {
+      --right;
+      suffix_min_begin = std::min(suffix_min_begin, own[right].begin);
+    }
+    out[k].end = std::max(own[i].end, right + 1);
+  }
+  return out;
+}
+
+}  // namespace swesph

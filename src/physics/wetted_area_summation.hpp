@@ -1,0 +1,40 @@
+// Wetted area by SPH summation with a variable smoothing length (the SPH "density"):
+//   A_i = sum_j m_ij W(x_i - x_j, l_i),   l_i = C_i / A_i   (1D: l ~ 1/A, C_i = l_i A_i fixed per particle)
+// solved per particle by Newton-Raphson on F(A) = A - sum_j m_ij W(x_ij, C_i/A), whose derivative is the
+// grad-h factor Omega_i = 1 + (l_i/A_i) sum_j m_ij dW/dl (1 on a uniform lattice).
+// Plain summation: m_ij = V_j. Surface-datum summation (bed_coupled): the neighbour's water column is
+// measured from i's own bed,  m_ij = V_j + (V_j/A_j) B (z_j - z_i),  i.e. A_i interpolates the
+// surface (eta_j - z_i): the kernel smooths the water surface, which is flat in still water even over
+// a step, instead of the depth, which is not. m_ij depends on A_j, so the sums are repeated (Jacobi)
+// until no area changes by more than the tolerance; over a flat bed m_ij = V_j and one pass is exact.
+// l is capped at max_smoothing_growth times its initial value (isolated particles at a wet/dry
+// front), where A is a plain sum.
+#pragma once
+#include "core/particle_set.hpp"
+#include "physics/cross_section.hpp"
+#include "physics/ghost_walls.hpp"
+#include "physics/kernel.hpp"
+
+namespace swesph {
+
+struct SummationStats {
+  long long newton_iterations = 0;
+  long long capped_particles = 0;
+  long long passes = 0;  // Jacobi passes of the bed-coupled summation
+  double worst_relative_residual = 0.0;
+};
+
+struct SummationSettings {
+  double relative_tolerance = 1e-12;
+  int max_iterations = 50;
+  double max_smoothing_growth = 8.0;  // cap: l <= growth * (C_i / initial area), per particle
+};
+
+// Updates particles.wetted_area, smoothing_length_m and grad_h_omega from positions and volumes.
+// reference_length holds each particle's initial smoothing length (for the cap).
+// With bed_coupled, the cloud's wetted areas are the starting iterate and are refreshed between passes.
+SummationStats sum_wetted_area(ParticleSet& particles, NeighbourCloud& cloud, const Kernel& kernel,
+                               const CrossSection& section, const Eigen::ArrayXd& reference_length,
+                               const SummationSettings& settings, bool bed_coupled);
+
+}  // namespace swesph

@@ -1,0 +1,24 @@
+// Which analytic solution, if any, a scene can be compared with:
+//   dam break, flat bed, wet downstream -> Stoker;  dry downstream -> Ritter;
+//   dam break at a bed step             -> the step Riemann solution (energy closure; momentum reported);
+//   lake at rest                         -> still water.
+// valid_until_s() is when the exact solution stops applying (a wave reaching a wall it ignores).
+#pragma once
+#include <limits>
+#include <memory>
+
+#include "reference/reference_solution.hpp"
+#include "scene/scene.hpp"
+
+namespace swesph {
+
+struct SceneReference {
+  std::unique_ptr<ReferenceSolution> solution;  // null: no reference for this scene
+  double valid_until_s = std::numeric_limits<double>::infinity();
+  double shock_threshold_depth_m = 0.0;  // > 0 where a shock position is reported
+  double shock_position_m(double t_s) const;
+};
+
+SceneReference reference_for(const Scene& scene, StepClosure closure = StepClosure::Energy);
+
+}  // namespace swesph

@@ -1,0 +1,703 @@
+// Strict case-file reader: TOML text + --set overrides -> validated Scene, or a CaseError that says where and how
+// to fix it. Order of checks, so that the first error reported is the most basic one: --set syntax and keys, then
+// the file's tables and keys (unknown names), then each parameter in table order (type, range, allowed strings,
+// whether it applies), then rules that relate parameters (dam inside the channel, output times within the run).
+#include "scene/case_file.hpp"
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include "scene/parameter_table.hpp"
+
+namespace swesph {
+namespace {
+
+// Kept identical to cases/dam_break_wet_0.1.toml (a test compares the two).
+constexpr std::string_view kDefaultCaseText = R"toml(# Wet-bed dam break, downstream/upstream depth ratio 0.1.
+#
+# Source: the SPH-SWE source paper's wet-bed dam break (DESIGN.md section 4: 200 m frictionless channel, dam at
+# 100 m, 10 m of still water upstream, t = 6 s, 8000 particles, L2 = 0.038); Stoker (1957); SWASHES (Delestre et
+# al. 2013), "dam break on a wet domain without friction".
+# Reference solution (Stoker, g = 9.81 m s-2, t = 6 s): rarefaction head at x = 40.57 m, tail at x = 106.64 m;
+# intermediate state depth 3.96175 m, velocity 7.34077 m/s; shock speed 9.81929 m/s, shock at x = 158.92 m,
+# depth 1.0 m beyond it. The walls at both ends are not reached by t = 6 s.
+
+[scene]
+name = "dam_break_wet_0.1"
+duration = 6.0
+gravity = 9.81
+
+[channel]
+length = 200.0
+section = "unit_width"
+left_boundary = "wall"
+right_boundary = "wall"
+
+[initial]
+type = "dam_break"
+dam_position = 100.0
+upstream_depth = 10.0
+downstream_depth = 1.0
+
+[particles]
+count = 8000
+spacing = "equal_volume"
+smoothing_ratio = 1.0
+kernel = "cubic_spline"
+
+[numerics]
+cfl = 0.3
+
+[viscosity]
+alpha = 1.0
+beta = 0.0
+
+[output]
+times = [6.0]
+)toml";
+
+constexpr std::string_view kDefaultSourceName = "<built-in default case>";
+
+// Optimal-string-alignment distance: insertions, deletions, substitutions and adjacent transpositions each cost
+// one, so "cuont" is as close to "count" as "cout" is.
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t substitution = a[i - 1] == b[j - 1] ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + substitution});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) {
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+      }
+    }
+  }
+  return d[a.size()][b.size()];
+}
+
+// The candidate nearest to `typed`, if it is near enough to be a plausible typo (a third of the word, at least 2).
+std::optional<std::string_view> nearest(std::string_view typed, const std::vector<std::string_view>& candidates) {
+  std::optional<std::string_view> best;
+  std::size_t best_distance = std::numeric_limits<std::size_t>::max();
+  for (const auto candidate : candidates) {
+    const std::size_t distance = edit_distance(typed, candidate);
+    if (distance < best_distance) {
+      best = candidate;
+      best_distance = distance;
+    }
+  }
+  if (best && best_distance <= std::max<std::size_t>(2, typed.size() / 3)) return best;
+  return std::nullopt;
+}
+
+// The known key a mistyped or misplaced key most likely meant: the same key name in another table
+// ("channel.cfl" -> "numerics.cfl") first, else the nearest full path.
+std::optional<std::string_view> suggest_key(std::string_view path) {
+  const std::string_view leaf = path.substr(path.find('.') == std::string_view::npos ? 0 : path.rfind('.') + 1);
+  std::vector<std::string_view> paths;
+  for (const auto& spec : case_parameters()) {
+    if (spec.key() == leaf) return spec.path;
+    paths.push_back(spec.path);
+  }
+  return nearest(path, paths);
+}
+
+std::string join_quoted(const std::vector<std::string_view>& words, std::string_view quote) {
+  std::string text;
+  for (const auto word : words) {
+    if (!text.empty()) text += ", ";
+    text += fmt::format("{}{}{}", quote, word, quote);
+  }
+  return text;
+}
+
+std::vector<std::string_view> keys_of_table(std::string_view table) {
+  std::vector<std::string_view> keys;
+  for (const auto& spec : case_parameters()) {
+    if (spec.table() == table) keys.push_back(spec.key());
+  }
+  return keys;
+}
+
+std::vector<std::string_view> table_names() {
+  std::vector<std::string_view> names;
+  for (const auto& table : case_tables()) names.push_back(table.name);
+  return names;
+}
+
+// " m" after a number, nothing for dimensionless or text values.
+std::string unit_suffix(std::string_view unit) {
+  return unit.empty() || unit == "-" ? std::string() : fmt::format(" {}", unit);
+}
+
+std::string describe_type(const toml::node& node) {
+  switch (node.type()) {
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a floating-point number";
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::boolean:
+      return "a boolean";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::date:
+      return "a date";
+    case toml::node_type::time:
+      return "a time";
+    case toml::node_type::date_time:
+      return "a date-time";
+    case toml::node_type::none:
+      break;
+  }
+  return "nothing";
+}
+
+// The value as the user wrote it (near enough), for quoting back in messages.
+std::string describe_value(const toml::node& node) {
+  if (const auto* integer = node.as_integer()) return fmt::format("{}", integer->get());
+  if (const auto* real = node.as_floating_point()) return fmt::format("{}", real->get());
+  if (const auto* text = node.as_string()) return fmt::format("\"{}\"", text->get());
+  if (const auto* flag = node.as_boolean()) return flag->get() ? "true" : "false";
+  if (const auto* array = node.as_array()) {
+    std::string text = "[";
+    for (std::size_t i = 0; i < array->size(); ++i) {
+      text += (i == 0 ? "" : ", ") + describe_value(*array->get(i));
+    }
+    return text + "]";
+  }
+  if (node.is_table()) return "{...}";
+  std::ostringstream stream;  // dates and times: let toml++ print them
+  if (const auto* date = node.as_date()) stream << *date;
+  if (const auto* time = node.as_time()) stream << *time;
+  if (const auto* date_time = node.as_date_time()) stream << *date_time;
+  return stream.str();
+}
+
+std::string trim(std::string_view text) {
+  const auto first = text.find_first_not_of(" \t");
+  if (first == std::string_view::npos) return {};
+  const auto last = text.find_last_not_of(" \t");
+  return std::string(text.substr(first, last - first + 1));
+}
+
+// A bare word: what is left of --set bed.shape="step" after the shell has eaten the quotes.
+bool is_bare_word(std::string_view text) {
+  return !text.empty() && std::all_of(text.begin(), text.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '-' || c == '.';
+  });
+}
+
+template <typename Enum>
+Enum to_enum(std::string_view text, std::initializer_list<std::pair<std::string_view, Enum>> mapping) {
+  for (const auto& [name, value] : mapping) {
+    if (name == text) return value;
+  }
+  // Unreachable: choice() has already checked the text against the parameter table.
+  throw std::logic_error(fmt::format("parameter table and enum mapping disagree on '{}'", text));
+}
+
+// Bed elevation of the scene's bathymetry at x (m); the rule scene.hpp documents for BedSpec.
+double bed_elevation(const BedSpec& bed, double x) {
+  switch (bed.shape) {
+    case BedShape::Flat:
+      return 0.0;
+    case BedShape::Step:
+      return x >= bed.step_position_m ? bed.step_height_m : 0.0;
+    case BedShape::ParabolicBump: {
+      const double s = (x - bed.bump_centre_m) / bed.bump_half_width_m;
+      return std::abs(s) < 1.0 ? bed.bump_height_m * (1.0 - s * s) : 0.0;
+    }
+  }
+  return 0.0;
+}
+
+// Lowest bed elevation over [0, length]. Each shape is piecewise monotone or concave/convex with its extremes at the
+// channel ends, the bump centre or the flat part, so checking those points is exact.
+double lowest_bed(const BedSpec& bed, double length) {
+  double lowest = std::min(bed_elevation(bed, 0.0), bed_elevation(bed, length));
+  if (bed.shape == BedShape::Step) lowest = std::min({lowest, 0.0, bed.step_height_m});
+  if (bed.shape == BedShape::ParabolicBump) {
+    lowest = std::min(lowest, bed_elevation(bed, bed.bump_centre_m));
+    const bool flat_part =
+        bed.bump_centre_m - bed.bump_half_width_m > 0.0 || bed.bump_centre_m + bed.bump_half_width_m < length;
+    if (flat_part) lowest = std::min(lowest, 0.0);
+  }
+  return lowest;
+}
+
+// One --set override: the text as typed (for messages) and the parsed value, held in its own small document.
+struct Override {
+  std::string text;
+  toml::table holder;  // {value = ...}
+  [[nodiscard]] const toml::node& value() const { return *holder.get("value"); }
+};
+
+class CaseReader {
+ public:
+  CaseReader(const toml::table& document, std::string source_name, const std::vector<std::string>& overrides)
+      : document_(document), source_(std::move(source_name)) {
+    for (const auto& text : overrides) add_override(text);
+  }
+
+  Scene read() {
+    check_names();
+    Scene scene;
+    scene.name = text("scene.name");
+    scene.duration_s = real("scene.duration");
+    scene.gravity_m_per_s2 = real("scene.gravity");
+
+    ChannelSpec& channel = scene.channel;
+    channel.length_m = real("channel.length");
+    channel.section = to_enum<SectionType>(
+        choice("channel.section"), {{"unit_width", SectionType::UnitWidth}, {"rectangular", SectionType::Rectangular}});
+    channel.width_m = real("channel.width");
+    const std::initializer_list<std::pair<std::string_view, BoundaryType>> boundaries{
+        {"wall", BoundaryType::Wall}, {"free_outfall", BoundaryType::FreeOutfall}};
+    channel.left = to_enum<BoundaryType>(choice("channel.left_boundary"), boundaries);
+    channel.right = to_enum<BoundaryType>(choice("channel.right_boundary"), boundaries);
+
+    BedSpec& bed = scene.bed;
+    bed.shape = to_enum<BedShape>(
+        choice("bed.shape"),
+        {{"flat", BedShape::Flat}, {"step", BedShape::Step}, {"parabolic_bump", BedShape::ParabolicBump}});
+    bed.step_position_m = real("bed.step_position");
+    bed.step_height_m = real("bed.step_height");
+    bed.bump_centre_m = real("bed.bump_centre");
+    bed.bump_half_width_m = real("bed.bump_half_width");
+    bed.bump_height_m = real("bed.bump_height");
+
+    InitialSpec& initial = scene.initial;
+    initial.type = to_enum<InitialStateType>(choice("initial.type"), {{"dam_break", InitialStateType::DamBreak},
+                                                                      {"lake_at_rest", InitialStateType::LakeAtRest}});
+    initial.dam_position_m = real("initial.dam_position");
+    initial.upstream_depth_m = real("initial.upstream_depth");
+    initial.downstream_depth_m = real("initial.downstream_depth");
+    initial.surface_elevation_m = real("initial.surface_elevation");
+
+    ParticleSpec& particles = scene.particles;
+    particles.count = integer("particles.count");
+    particles.spacing = to_enum<ParticleSpacing>(
+        choice("particles.spacing"),
+        {{"equal_volume", ParticleSpacing::EqualVolume}, {"uniform", ParticleSpacing::Uniform}});
+    particles.smoothing_ratio = real("particles.smoothing_ratio");
+    particles.kernel = to_enum<KernelType>(choice("particles.kernel"), {{"cubic_spline", KernelType::CubicSpline},
+                                                                        {"wendland_c2", KernelType::WendlandC2}});
+
+    NumericsSpec& numerics = scene.numerics;
+    numerics.cfl = real("numerics.cfl");
+    numerics.depth_tolerance = real("numerics.depth_tolerance");
+    numerics.max_depth_iterations = integer("numerics.max_depth_iterations");
+    numerics.dry_depth_m = real("numerics.dry_depth");
+    numerics.surface_gradient = to_enum<SurfaceGradient>(choice("numerics.surface_gradient"),
+                                                         {{"surface_datum", SurfaceGradient::SurfaceDatum},
+                                                          {"bed_gradient", SurfaceGradient::BedGradient},
+                                                          {"difference", SurfaceGradient::Difference}});
+
+    // Optional physics: an absent table builds nothing.
+    if (table_present("viscosity")) {
+      scene.viscosity = ViscositySpec{real("viscosity.alpha"), real("viscosity.beta")};
+    }
+    if (table_present("friction")) {
+      scene.friction = FrictionSpec{real("friction.manning_n"), real("friction.minimum_depth")};
+    }
+
+    scene.output.times_s = reals("output.times");
+    scene.output.grid_spacing_m = real("output.grid_spacing");
+
+    check_relations(scene);
+    return scene;
+  }
+
+ private:
+  // ---- where things are, for messages -------------------------------------------------------------------------
+
+  [[nodiscard]] std::string at(const toml::source_region& region) const {
+    if (region.begin.line == 0) return source_;  // no position (a node built, not parsed)
+    return fmt::format("{}:{}:{}", source_, region.begin.line, region.begin.column);
+  }
+  [[nodiscard]] std::string at_override(const Override& override_) const {
+    return fmt::format("{}: --set {}", source_, override_.text);
+  }
+  // Where the value of `path` came from: the --set that gave it, or its place in the file.
+  [[nodiscard]] std::string at_value(std::string_view path, const toml::node& node) const {
+    if (const auto found = overrides_.find(std::string(path)); found != overrides_.end()) {
+      return at_override(found->second);
+    }
+    return at(node.source());
+  }
+  // Where a missing key should have been: its table's header line, or the --set that brought the table in.
+  [[nodiscard]] std::string at_table(std::string_view table) const {
+    if (const auto* node = document_.get(table)) return at(node->source());
+    for (const auto& [path, override_] : overrides_) {
+      if (std::string_view(path).substr(0, path.find('.')) == table) return at_override(override_);
+    }
+    return source_;
+  }
+
+  [[noreturn]] static void fail(const std::string& where, const std::string& message) {
+    throw CaseError(fmt::format("{}: {}", where, message));
+  }
+
+  // ---- --set overrides ----------------------------------------------------------------------------------------
+
+  void add_override(const std::string& text) {
+    Override override_{text, {}};
+    const std::string where = at_override(override_);
+    const auto equals = text.find('=');
+    if (equals == std::string::npos) fail(where, "expected key.path=value, e.g. --set particles.count=2000");
+    const std::string path = trim(std::string_view(text).substr(0, equals));
+    const std::string value = trim(std::string_view(text).substr(equals + 1));
+    const ParameterSpec* spec = find_parameter(path);
+    if (spec == nullptr) fail(where, unknown_key_message(path, " in --set"));
+    if (value.empty()) fail(where, fmt::format("no value given for '{}'", path));
+    try {
+      const std::string document = "value = " + value;
+      override_.holder = toml::parse(std::string_view(document), std::string_view("--set"));
+    } catch (const toml::parse_error& error) {
+      const bool wants_string = spec->kind == ValueKind::Text || spec->kind == ValueKind::Choice;
+      if (wants_string && is_bare_word(value)) {
+        override_.holder.insert_or_assign("value", value);
+      } else {
+        fail(where, fmt::format("'{}' is not a TOML value ({}); quote strings, e.g. --set 'bed.shape=\"step\"'", value,
+                                error.description()));
+      }
+    }
+    // "1\nparticles.count = 5" would smuggle in a second key; one override sets one value.
+    if (override_.holder.size() != 1) fail(where, fmt::format("'{}' is not a single TOML value", value));
+    overrides_.insert_or_assign(path, std::move(override_));
+  }
+
+  // ---- names: tables and keys ---------------------------------------------------------------------------------
+
+  // "unknown key 'particles.cout'; did you mean 'particles.count'? [particles] accepts: count, ..."
+  static std::string unknown_key_message(std::string_view path, std::string_view origin = "") {
+    std::string message = fmt::format("unknown key '{}'{}", path, origin);
+    if (const auto suggestion = suggest_key(path)) message += fmt::format("; did you mean '{}'?", *suggestion);
+    const auto dot = path.find('.');
+    if (dot != std::string_view::npos && find_table(path.substr(0, dot)) != nullptr) {
+      const auto table = path.substr(0, dot);
+      message += fmt::format("{} [{}] accepts: {}", suggest_key(path) ? "" : ";", table,
+                             join_quoted(keys_of_table(table), ""));
+    }
+    return message;
+  }
+
+  void check_names() const {
+    for (auto&& [key, node] : document_) {
+      const std::string_view name = key.str();
+      const TableSpec* table = find_table(name);
+      if (table == nullptr && !node.is_table()) {
+        fail(at(key.source()),
+             fmt::format("unknown key '{}' outside any table{}", name,
+                         suggest_key(name) ? fmt::format("; did you mean '{}'?", *suggest_key(name)) : std::string()));
+      }
+      if (table == nullptr) {
+        const auto suggestion = nearest(name, table_names());
+        fail(at(key.source()), fmt::format("unknown table [{}]{}; allowed tables: {}", name,
+                                           suggestion ? fmt::format("; did you mean [{}]?", *suggestion) : "",
+                                           join_quoted(table_names(), "")));
+      }
+      if (!node.is_table()) {
+        fail(at(key.source()),
+             fmt::format("'{}' must be a table (a [{}] header), not {}", name, name, describe_type(node)));
+      }
+      for (auto&& [inner_key, inner_node] : *node.as_table()) {
+        const std::string path = fmt::format("{}.{}", name, inner_key.str());
+        if (find_parameter(path) == nullptr) fail(at(inner_key.source()), unknown_key_message(path));
+      }
+    }
+    for (const auto& table : case_tables()) {
+      if (table.required && !table_present(table.name)) {
+        fail(source_, fmt::format("missing required table [{}] ({}); keys: {}", table.name, table.description,
+                                  join_quoted(keys_of_table(table.name), "")));
+      }
+    }
+  }
+
+  // A table is present if the file has it or a --set names one of its keys (so --set friction.manning_n=0.02
+  // switches friction on).
+  [[nodiscard]] bool table_present(std::string_view table) const {
+    if (document_.contains(table)) return true;
+    return std::any_of(overrides_.begin(), overrides_.end(), [&](const auto& entry) {
+      return std::string_view(entry.first).substr(0, entry.first.find('.')) == table;
+    });
+  }
+
+  // ---- values -------------------------------------------------------------------------------------------------
+
+  [[nodiscard]] const toml::node* lookup(std::string_view path) const {
+    if (const auto found = overrides_.find(std::string(path)); found != overrides_.end()) {
+      return &found->second.value();
+    }
+    const auto* spec = find_parameter(path);
+    const auto* table = document_.get_as<toml::table>(spec->table());
+    return table == nullptr ? nullptr : table->get(spec->key());
+  }
+
+  // The node for `spec` if it is given and applies; nullptr if the default applies; an error if a required key is
+  // missing, or a key is given that its condition switches off.
+  const toml::node* given(const ParameterSpec& spec) {
+    const toml::node* node = lookup(spec.path);
+    const bool applies = !spec.applies_when || choice(spec.applies_when->key) == spec.applies_when->equals;
+    if (node != nullptr && !applies) {
+      const auto& condition = *spec.applies_when;
+      fail(at_value(spec.path, *node),
+           fmt::format("{} applies only if {} = \"{}\" (here {} = \"{}\"); remove it or set {} = \"{}\"", spec.path,
+                       condition.key, condition.equals, condition.key, choice(condition.key), condition.key,
+                       condition.equals));
+    }
+    if (node == nullptr && spec.required && applies) {
+      fail(at_table(spec.table()),
+           fmt::format("missing required key '{}'{} in [{}]; expected {}{}, allowed: {} ({})", spec.path,
+                       spec.applies_when ? fmt::format(" (required if {} = \"{}\")", spec.applies_when->key,
+                                                       spec.applies_when->equals)
+                                         : std::string(),
+                       spec.table(), kind_name(spec.kind),
+                       spec.unit.empty() || spec.unit == "-" ? std::string() : fmt::format(" in {}", spec.unit),
+                       format_allowed(spec), spec.description));
+    }
+    return node;
+  }
+
+  [[noreturn]] void fail_type(const std::string& where, std::string_view shown_path, const toml::node& node,
+                              std::string_view expected) const {
+    fail(where,
+         fmt::format("{} = {} is {}; expected {}", shown_path, describe_value(node), describe_type(node), expected));
+  }
+
+  // A number (integers accepted), finite and in range. `shown_path` differs from spec.path for array elements.
+  double number(const ParameterSpec& spec, const toml::node& node, const std::string& where,
+                std::string_view shown_path) const {
+    if (!node.is_number()) fail_type(where, shown_path, node, "a number");
+    const double value = node.value<double>().value();
+    if (!std::isfinite(value)) fail(where, fmt::format("{} = {} is not a finite number", shown_path, value));
+    if (!spec.range.contains(value)) {
+      fail(where, fmt::format("{} = {} is out of range; allowed: {}{}", shown_path, describe_value(node),
+                              spec.range.to_string(), unit_suffix(spec.unit)));
+    }
+    return value;
+  }
+
+  double real(std::string_view path) {
+    const ParameterSpec& spec = *find_parameter(path);
+    const toml::node* node = given(spec);
+    if (node == nullptr) return spec.default_number;
+    return number(spec, *node, at_value(path, *node), path);
+  }
+
+  int integer(std::string_view path) {
+    const ParameterSpec& spec = *find_parameter(path);
+    const toml::node* node = given(spec);
+    if (node == nullptr) return static_cast<int>(spec.default_number);
+    const std::string where = at_value(path, *node);
+    if (!node->is_integer()) fail_type(where, path, *node, "an integer");
+    const std::int64_t value = node->as_integer()->get();
+    if (!spec.range.contains(static_cast<double>(value))) {
+      fail(where, fmt::format("{} = {} is out of range; allowed: {}", path, value, spec.range.to_string()));
+    }
+    if (value > std::numeric_limits<int>::max()) {
+      fail(where, fmt::format("{} = {} is too large; allowed: <= {}", path, value, std::numeric_limits<int>::max()));
+    }
+    return static_cast<int>(value);
+  }
+
+  std::string text(std::string_view path) {
+    const ParameterSpec& spec = *find_parameter(path);
+    const toml::node* node = given(spec);
+    if (node == nullptr) return std::string(spec.default_text);
+    const std::string where = at_value(path, *node);
+    if (!node->is_string()) fail_type(where, path, *node, "a string");
+    std::string value = node->as_string()->get();
+    if (value.empty()) fail(where, fmt::format("{} is empty; allowed: a non-empty string", path));
+    return value;
+  }
+
+  // One of the listed strings. Returned as a view into the parameter table, so it outlives the document.
+  std::string_view choice(std::string_view path) {
+    const ParameterSpec& spec = *find_parameter(path);
+    const toml::node* node = given(spec);
+    if (node == nullptr) return spec.default_text;
+    const std::string where = at_value(path, *node);
+    const std::string allowed = join_quoted(spec.choices, "\"");
+    if (!node->is_string()) fail_type(where, path, *node, fmt::format("one of {}", allowed));
+    const std::string& value = node->as_string()->get();
+    const auto found = std::find(spec.choices.begin(), spec.choices.end(), value);
+    if (found == spec.choices.end()) {
+      const auto suggestion = nearest(value, spec.choices);
+      fail(where, fmt::format("{} = \"{}\" is not an allowed value; allowed: {}{}", path, value, allowed,
+                              suggestion ? fmt::format("; did you mean \"{}\"?", *suggestion) : ""));
+    }
+    return *found;
+  }
+
+  std::vector<double> reals(std::string_view path) {
+    const ParameterSpec& spec = *find_parameter(path);
+    const toml::node* node = given(spec);
+    if (node == nullptr) return {};
+    const std::string where = at_value(path, *node);
+    const toml::array* array = node->as_array();
+    if (array == nullptr) fail_type(where, path, *node, "an array of numbers, e.g. [1.0, 2.0]");
+    if (array->empty()) {
+      fail(where, fmt::format("{} is empty; allowed: at least one value{}", path, unit_suffix(spec.unit)));
+    }
+    std::vector<double> values;
+    for (std::size_t i = 0; i < array->size(); ++i) {
+      const toml::node& element = *array->get(i);
+      // Elements of an overridden array share the --set location; elements in the file have their own.
+      const std::string element_where = overrides_.count(std::string(path)) != 0 ? where : at(element.source());
+      values.push_back(number(spec, element, element_where, fmt::format("{}[{}]", path, i)));
+    }
+    return values;
+  }
+
+  // The location of a value that was read successfully (for rules checked after reading).
+  [[nodiscard]] std::string where_is(std::string_view path) const {
+    const toml::node* node = lookup(path);
+    return node == nullptr ? at_table(find_parameter(path)->table()) : at_value(path, *node);
+  }
+  [[nodiscard]] std::string where_is_element(std::string_view path, std::size_t index) const {
+    const toml::node* node = lookup(path);
+    if (overrides_.count(std::string(path)) != 0 || node == nullptr || !node->is_array()) return where_is(path);
+    return at(node->as_array()->get(index)->source());
+  }
+
+  // ---- rules relating parameters ------------------------------------------------------------------------------
+
+  void check_relations(const Scene& scene) const {
+    const double length = scene.channel.length_m;
+    const auto inside = [&](std::string_view path, double value, bool strictly) {
+      const bool ok = strictly ? (value > 0.0 && value < length) : (value >= 0.0 && value <= length);
+      if (!ok) {
+        fail(where_is(path),
+             fmt::format("{} = {} m lies outside the channel; allowed: {} inside {}0, {}{} m "
+                         "(channel.length = {} m)",
+                         path, value, path, strictly ? "(" : "[", length, strictly ? ")" : "]", length));
+      }
+    };
+    if (scene.bed.shape == BedShape::Step) inside("bed.step_position", scene.bed.step_position_m, true);
+    if (scene.bed.shape == BedShape::ParabolicBump) inside("bed.bump_centre", scene.bed.bump_centre_m, false);
+
+    if (scene.initial.type == InitialStateType::DamBreak) {
+      inside("initial.dam_position", scene.initial.dam_position_m, true);
+      check_reaches_hold_particles(scene);
+    } else {
+      const double lowest = lowest_bed(scene.bed, length);
+      if (scene.initial.surface_elevation_m <= lowest) {
+        fail(where_is("initial.surface_elevation"),
+             fmt::format("initial.surface_elevation = {} m leaves the whole channel dry; allowed: above the lowest "
+                         "bed elevation, {} m",
+                         scene.initial.surface_elevation_m, lowest));
+      }
+    }
+
+    const auto& times = scene.output.times_s;
+    for (std::size_t i = 0; i < times.size(); ++i) {
+      if (times[i] > scene.duration_s) {
+        fail(where_is_element("output.times", i),
+             fmt::format("output.times[{}] = {} s is after the end of the run; allowed: within [0, {}] s "
+                         "(scene.duration = {} s)",
+                         i, times[i], scene.duration_s, scene.duration_s));
+      }
+      if (i > 0 && times[i] <= times[i - 1]) {
+        fail(where_is_element("output.times", i),
+             fmt::format("output.times[{}] = {} s is not after output.times[{}] = {} s; allowed: strictly "
+                         "increasing times",
+                         i, times[i], i - 1, times[i - 1]));
+      }
+    }
+    if (scene.output.grid_spacing_m > length) {
+      fail(where_is("output.grid_spacing"),
+           fmt::format("output.grid_spacing = {} m is longer than the channel; allowed: [0, {}] m "
+                       "(channel.length = {} m; 0 = the finest particle spacing)",
+                       scene.output.grid_spacing_m, length, length));
+    }
+  }
+
+  // Each wet reach of a dam break must hold at least one particle at its initial spacing, or the case has no
+  // resolution there at all. Equal-volume spacing is volume per particle / depth; uniform spacing is wet length /
+  // count. Both are per unit width; the width cancels.
+  void check_reaches_hold_particles(const Scene& scene) const {
+    const auto& initial = scene.initial;
+    const double count = scene.particles.count;
+    const double upstream_length = initial.dam_position_m;
+    const double downstream_length = scene.channel.length_m - initial.dam_position_m;
+    const bool downstream_wet = initial.downstream_depth_m > 0.0;
+    const double volume = initial.upstream_depth_m * upstream_length +
+                          (downstream_wet ? initial.downstream_depth_m * downstream_length : 0.0);
+    const double wet_length = upstream_length + (downstream_wet ? downstream_length : 0.0);
+    const bool equal_volume = scene.particles.spacing == ParticleSpacing::EqualVolume;
+
+    const auto check = [&](std::string_view reach, double depth, double reach_length) {
+      const double spacing = equal_volume ? volume / count / depth : wet_length / count;
+      if (spacing <= reach_length) return;
+      const double needed = equal_volume ? volume / (depth * reach_length) : wet_length / reach_length;
+      fail(where_is("particles.count"),
+           fmt::format("particles.count = {} gives an initial particle spacing of {:.4g} m {} the dam "
+                       "(particles.spacing = \"{}\"), longer than that {:.4g} m reach; allowed: particles.count >= "
+                       "{} for this case",
+                       scene.particles.count, spacing, reach, equal_volume ? "equal_volume" : "uniform", reach_length,
+                       static_cast<long long>(std::ceil(needed))));
+    };
+    check("upstream of", initial.upstream_depth_m, upstream_length);
+    if (downstream_wet) check("downstream of", initial.downstream_depth_m, downstream_length);
+  }
+
+  const toml::table& document_;
+  std::string source_;
+  std::map<std::string, Override> overrides_;
+};
+
+Scene parse_named(std::string_view toml_text, const std::string& source_name, const std::string& source_file,
+                  const std::vector<std::string>& overrides) {
+  toml::table document;
+  try {
+    document = toml::parse(toml_text, source_name);
+  } catch (const toml::parse_error& error) {
+    const auto& begin = error.source().begin;
+    throw CaseError(
+        fmt::format("{}:{}:{}: TOML syntax error: {}", source_name, begin.line, begin.column, error.description()));
+  }
+  Scene scene = CaseReader(document, source_name, overrides).read();
+  scene.source_file = source_file;
+  return scene;
+}
+
+}  // namespace
+
+Scene parse_case(std::string_view toml_text, const std::string& source_name,
+                 const std::vector<std::string>& overrides) {
+  return parse_named(toml_text, source_name, source_name, overrides);
+}
+
+Scene load_case(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
+  const std::string name = path.string();
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error)) {
+    throw CaseError(fmt::format("{}: cannot read case file: {}", name,
+                                std::filesystem::exists(path, error) ? "not a regular file" : "no such file"));
+  }
+  std::ifstream stream(path, std::ios::binary);
+  std::ostringstream text;
+  text << stream.rdbuf();
+  if (!stream) throw CaseError(fmt::format("{}: cannot read case file", name));
+  return parse_named(text.str(), name, name, overrides);
+}
+
+Scene default_scene() { return parse_named(kDefaultCaseText, std::string(kDefaultSourceName), "", {}); }
+
+std::string_view default_case_text() { return kDefaultCaseText; }
+
+}  // namespace swesph

@@ -1,0 +1,295 @@
+// The case-file parameter table and the listings generated from it (see parameter_table.hpp).
+// To add a parameter: add its row here, a field in scene.hpp, and one line in case_file.cpp that stores it; the
+// validation, `swesph check --list` and the README table follow from the row.
+#include "scene/parameter_table.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace swesph {
+namespace {
+
+// Interval builders, named as the interval reads.
+Range greater_than(double lower) { return {lower, false, std::nullopt, true}; }
+Range at_least(double lower) { return {lower, true, std::nullopt, true}; }
+Range closed(double lower, double upper) { return {lower, true, upper, true}; }
+Range open_closed(double lower, double upper) { return {lower, false, upper, true}; }
+
+std::string number_text(double value) { return fmt::format("{}", value); }
+
+// Rows use designated initialisers and leave out the fields that keep their declared defaults (optional,
+// unconditional, unbounded); that is the point, but GCC 12 warns about it under -Wextra, so silence it here only.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+std::vector<ParameterSpec> build_parameters() {
+  const Condition step{"bed.shape", "step"};
+  const Condition bump{"bed.shape", "parabolic_bump"};
+  const Condition dam_break{"initial.type", "dam_break"};
+  const Condition lake{"initial.type", "lake_at_rest"};
+  using K = ValueKind;
+  // One row per parameter reads better than one line per field, so the formatter leaves the rows alone.
+  // clang-format off
+  return {
+      // [scene]
+      {.path = "scene.name", .kind = K::Text, .unit = "", .required = true,
+       .rule = "not empty", .description = "case name, used in output file names and metadata"},
+      {.path = "scene.duration", .kind = K::Real, .unit = "s", .required = true, .range = greater_than(0),
+       .description = "simulated time"},
+      {.path = "scene.gravity", .kind = K::Real, .unit = "m s-2", .default_number = 9.81,
+       .range = open_closed(0, 100), .description = "gravitational acceleration"},
+      // [channel]
+      {.path = "channel.length", .kind = K::Real, .unit = "m", .required = true, .range = greater_than(0),
+       .description = "channel length; the channel spans 0 <= x <= length"},
+      {.path = "channel.section", .kind = K::Choice, .unit = "", .default_text = "unit_width",
+       .choices = {"unit_width", "rectangular"},
+       .description = "cross-section: per metre of width, or rectangular of channel.width"},
+      {.path = "channel.width", .kind = K::Real, .unit = "m", .default_number = 1.0, .range = greater_than(0),
+       .description = "channel width of a rectangular section (accepted but unused with unit_width)"},
+      {.path = "channel.left_boundary", .kind = K::Choice, .unit = "", .default_text = "wall",
+       .choices = {"wall", "free_outfall"},
+       .description = "end at x = 0: reflecting wall, or free outfall (particles leave)"},
+      {.path = "channel.right_boundary", .kind = K::Choice, .unit = "", .default_text = "wall",
+       .choices = {"wall", "free_outfall"},
+       .description = "end at x = length: reflecting wall, or free outfall (particles leave)"},
+      // [bed]
+      {.path = "bed.shape", .kind = K::Choice, .unit = "", .default_text = "flat",
+       .choices = {"flat", "step", "parabolic_bump"}, .description = "bed profile; elevation 0 where not shaped"},
+      {.path = "bed.step_position", .kind = K::Real, .unit = "m", .required = true, .applies_when = step,
+       .rule = "strictly inside the channel", .description = "bed is step_height for x >= step_position"},
+      {.path = "bed.step_height", .kind = K::Real, .unit = "m", .required = true, .applies_when = step,
+       .description = "bed elevation beyond the step (negative for a drop)"},
+      {.path = "bed.bump_centre", .kind = K::Real, .unit = "m", .required = true, .applies_when = bump,
+       .rule = "within the channel",
+       .description = "bump centre; bed = height (1 - ((x - centre)/half_width)^2) where positive"},
+      {.path = "bed.bump_half_width", .kind = K::Real, .unit = "m", .required = true, .applies_when = bump,
+       .range = greater_than(0), .description = "half the bump's base length"},
+      {.path = "bed.bump_height", .kind = K::Real, .unit = "m", .required = true, .applies_when = bump,
+       .description = "bed elevation at the bump centre (negative for a dip)"},
+      // [initial]
+      {.path = "initial.type", .kind = K::Choice, .unit = "", .required = true,
+       .choices = {"dam_break", "lake_at_rest"}, .description = "initial state"},
+      {.path = "initial.dam_position", .kind = K::Real, .unit = "m", .required = true, .applies_when = dam_break,
+       .rule = "strictly inside the channel", .description = "position of the dam removed at t = 0"},
+      {.path = "initial.upstream_depth", .kind = K::Real, .unit = "m", .required = true, .applies_when = dam_break,
+       .range = greater_than(0), .description = "still-water depth for x < dam_position"},
+      {.path = "initial.downstream_depth", .kind = K::Real, .unit = "m", .required = true,
+       .applies_when = dam_break, .range = at_least(0),
+       .description = "still-water depth for x > dam_position (0 = dry bed; may exceed the upstream depth)"},
+      {.path = "initial.surface_elevation", .kind = K::Real, .unit = "m", .required = true, .applies_when = lake,
+       .rule = "above the bed somewhere", .description = "flat water surface of the lake at rest"},
+      // [particles]
+      {.path = "particles.count", .kind = K::Integer, .unit = "-", .required = true, .range = at_least(10),
+       .rule = "each wet reach must hold at least one particle",
+       .description = "number of fluid particles at t = 0"},
+      {.path = "particles.spacing", .kind = K::Choice, .unit = "", .default_text = "equal_volume",
+       .choices = {"equal_volume", "uniform"},
+       .description = "initial placement: equal particle volumes (spacing ~ 1/depth), or uniform spacing"},
+      {.path = "particles.smoothing_ratio", .kind = K::Real, .unit = "-", .default_number = 1.0,
+       .range = closed(0.5, 3), .description = "smoothing length / particle spacing at t = 0"},
+      {.path = "particles.kernel", .kind = K::Choice, .unit = "", .default_text = "cubic_spline",
+       .choices = {"cubic_spline", "wendland_c2"}, .description = "SPH kernel"},
+      // [numerics]
+      {.path = "numerics.cfl", .kind = K::Real, .unit = "-", .default_number = 0.3, .range = open_closed(0, 1),
+       .description = "Courant number: dt = cfl * min(smoothing length / (c + |u|))"},
+      {.path = "numerics.depth_tolerance", .kind = K::Real, .unit = "-", .default_number = 1e-12,
+       .range = open_closed(0, 1e-2),
+       .description = "relative tolerance of the Newton-Raphson wetted-area (depth) iteration"},
+      {.path = "numerics.max_depth_iterations", .kind = K::Integer, .unit = "-", .default_number = 50,
+       .range = closed(1, 1000), .description = "iteration cap of the depth iteration"},
+      {.path = "numerics.dry_depth", .kind = K::Real, .unit = "m", .default_number = 1e-3, .range = closed(0, 1),
+       .description = "below this depth a point counts as dry in outputs and error norms"},
+      {.path = "numerics.surface_gradient", .kind = K::Choice, .unit = "", .default_text = "surface_datum",
+       .choices = {"surface_datum", "bed_gradient", "difference"},
+       .description = "discretisation of -g d(eta)/dx: surface_datum (well-balanced and conservative), "
+                      "bed_gradient or difference (kept for comparison)"},
+      // [viscosity]
+      {.path = "viscosity.alpha", .kind = K::Real, .unit = "-", .default_number = 1.0, .range = closed(0, 10),
+       .description = "Monaghan artificial viscosity, linear coefficient"},
+      {.path = "viscosity.beta", .kind = K::Real, .unit = "-", .default_number = 0.0, .range = closed(0, 10),
+       .description = "Monaghan artificial viscosity, quadratic coefficient"},
+      // [friction]
+      {.path = "friction.manning_n", .kind = K::Real, .unit = "s m-1/3", .required = true, .range = closed(0, 1),
+       .description = "Manning roughness coefficient"},
+      {.path = "friction.minimum_depth", .kind = K::Real, .unit = "m", .default_number = 1e-3,
+       .range = open_closed(0, 1), .description = "depth floor in the friction term (keeps it finite near dry)"},
+      // [output]
+      {.path = "output.times", .kind = K::RealList, .unit = "s", .required = true, .range = at_least(0),
+       .rule = "strictly increasing, at most scene.duration",
+       .description = "times at which profiles are written (the final time is always written)"},
+      {.path = "output.grid_spacing", .kind = K::Real, .unit = "m", .default_number = 0.0, .range = at_least(0),
+       .rule = "at most channel.length",
+       .description = "output grid spacing; 0 = the finest initial particle spacing"},
+  };
+  // clang-format on
+}
+#pragma GCC diagnostic pop
+
+std::vector<TableSpec> build_tables() {
+  return {
+      {"scene", true, "", "the case as a whole"},
+      {"channel", true, "", "channel geometry and end conditions"},
+      {"bed", false, "flat bed at elevation 0", "bed elevation profile"},
+      {"initial", true, "", "initial water state"},
+      {"particles", true, "", "SPH discretisation"},
+      {"numerics", false, "all defaults", "time step and iteration controls"},
+      {"viscosity", false, "no artificial viscosity, nothing built", "Monaghan artificial viscosity"},
+      {"friction", false, "frictionless, nothing built", "Manning bed friction"},
+      {"output", true, "", "what is written and when"},
+  };
+}
+
+std::string choices_text(const ParameterSpec& spec) {
+  std::string text;
+  for (const auto choice : spec.choices) {
+    if (!text.empty()) text += " | ";
+    text += fmt::format("\"{}\"", choice);
+  }
+  return text;
+}
+
+std::string condition_text(const Condition& condition) {
+  return fmt::format("{} = \"{}\"", condition.key, condition.equals);
+}
+
+}  // namespace
+
+bool Range::contains(double value) const {
+  if (lower && (lower_inclusive ? value < *lower : value <= *lower)) return false;
+  if (upper && (upper_inclusive ? value > *upper : value >= *upper)) return false;
+  return true;
+}
+
+std::string Range::to_string() const {
+  if (lower && upper) {
+    return fmt::format("{}{}, {}{}", lower_inclusive ? '[' : '(', number_text(*lower), number_text(*upper),
+                       upper_inclusive ? ']' : ')');
+  }
+  if (lower) return fmt::format("{} {}", lower_inclusive ? ">=" : ">", number_text(*lower));
+  if (upper) return fmt::format("{} {}", upper_inclusive ? "<=" : "<", number_text(*upper));
+  return "any";
+}
+
+std::string_view ParameterSpec::table() const { return path.substr(0, path.find('.')); }
+std::string_view ParameterSpec::key() const { return path.substr(path.find('.') + 1); }
+
+const std::vector<TableSpec>& case_tables() {
+  static const std::vector<TableSpec> tables = build_tables();
+  return tables;
+}
+
+const std::vector<ParameterSpec>& case_parameters() {
+  static const std::vector<ParameterSpec> parameters = build_parameters();
+  return parameters;
+}
+
+const ParameterSpec* find_parameter(std::string_view path) {
+  const auto& parameters = case_parameters();
+  const auto found =
+      std::find_if(parameters.begin(), parameters.end(), [&](const ParameterSpec& p) { return p.path == path; });
+  return found == parameters.end() ? nullptr : &*found;
+}
+
+const TableSpec* find_table(std::string_view name) {
+  const auto& tables = case_tables();
+  const auto found = std::find_if(tables.begin(), tables.end(), [&](const TableSpec& t) { return t.name == name; });
+  return found == tables.end() ? nullptr : &*found;
+}
+
+std::string_view kind_name(ValueKind kind) {
+  switch (kind) {
+    case ValueKind::Real:
+      return "a number";
+    case ValueKind::Integer:
+      return "an integer";
+    case ValueKind::Text:
+      return "a string";
+    case ValueKind::Choice:
+      return "a string";
+    case ValueKind::RealList:
+      return "an array of numbers";
+  }
+  return "a value";
+}
+
+std::string format_default(const ParameterSpec& spec) {
+  if (spec.required) {
+    return spec.applies_when ? fmt::format("required if {}", condition_text(*spec.applies_when)) : "required";
+  }
+  switch (spec.kind) {
+    case ValueKind::Choice:
+    case ValueKind::Text:
+      return fmt::format("\"{}\"", spec.default_text);
+    case ValueKind::Integer:
+      return fmt::format("{}", static_cast<long long>(spec.default_number));
+    // "1.0", not "1": the README reader should see that a real number is expected.
+    case ValueKind::Real:
+      return spec.default_number == std::floor(spec.default_number) ? fmt::format("{:.1f}", spec.default_number)
+                                                                    : number_text(spec.default_number);
+    case ValueKind::RealList:
+      return "[]";
+  }
+  return "";
+}
+
+std::string format_allowed(const ParameterSpec& spec) {
+  std::string text;
+  if (spec.kind == ValueKind::Choice) {
+    text = choices_text(spec);
+  } else if (spec.kind != ValueKind::Text && !spec.range.unbounded()) {
+    text = spec.kind == ValueKind::RealList ? "each " + spec.range.to_string() : spec.range.to_string();
+  }
+  if (!spec.rule.empty()) text += text.empty() ? std::string(spec.rule) : fmt::format("; {}", spec.rule);
+  return text.empty() ? "any" : text;
+}
+
+std::string describe_parameters() {
+  // Column widths from the table itself, so that a longer key added later keeps the listing aligned.
+  std::size_t path_width = 0;
+  std::size_t unit_width = 0;
+  std::size_t default_width = 0;
+  for (const auto& spec : case_parameters()) {
+    path_width = std::max(path_width, spec.path.size());
+    unit_width = std::max(unit_width, spec.unit.size());
+    default_width = std::max(default_width, format_default(spec).size());
+  }
+  std::string text;
+  for (const auto& table : case_tables()) {
+    text += fmt::format(
+        "[{}]  {}{}\n", table.name, table.description,
+        table.required ? " (required table)" : fmt::format(" (optional table; absent = {})", table.when_absent));
+    for (const auto& spec : case_parameters()) {
+      if (spec.table() != table.name) continue;
+      text += fmt::format("  {:<{}}  {:<{}}  {:<{}}  {}\n      {}\n", spec.path, path_width, spec.unit, unit_width,
+                          format_default(spec), default_width, format_allowed(spec), spec.description);
+    }
+  }
+  return text;
+}
+
+std::string parameters_markdown() {
+  // Pipes inside cells would split a Markdown table cell; choice lists use them, so escape them.
+  const auto cell = [](std::string text) {
+    std::string escaped;
+    for (const char c : text) {
+      if (c == '|') escaped += '\\';
+      escaped += c;
+    }
+    return escaped;
+  };
+  std::string text = "| key | unit | default | allowed | description |\n|---|---|---|---|---|\n";
+  for (const auto& table : case_tables()) {
+    text += fmt::format("| **[{}]** | | {} | | {} |\n", table.name,
+                        table.required ? "required table" : fmt::format("optional; absent = {}", table.when_absent),
+                        table.description);
+    for (const auto& spec : case_parameters()) {
+      if (spec.table() != table.name) continue;
+      text += fmt::format("| `{}` | {} | {} | {} | {} |\n", spec.path, spec.unit, cell(format_default(spec)),
+                          cell(format_allowed(spec)), cell(std::string(spec.description)));
+    }
+  }
+  return text;
+}
+
+}  // namespace swesph

@@ -1,0 +1,90 @@
+// A scene: everything a case file describes, in SI units, validated.
+// Optional physics is held in std::optional: an absent TOML table builds nothing.
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace swesph {
+
+enum class SectionType { UnitWidth, Rectangular };
+enum class BoundaryType { Wall, FreeOutfall };
+enum class BedShape { Flat, Step, ParabolicBump };
+enum class InitialStateType { DamBreak, LakeAtRest };
+enum class ParticleSpacing { EqualVolume, Uniform };
+enum class KernelType { CubicSpline, WendlandC2 };
+enum class StepClosure { Energy, Momentum };
+// How the surface gradient -g d(eta)/dx is discretised (momentum_equation.hpp explains each).
+enum class SurfaceGradient { SurfaceDatum, BedGradient, Difference };
+
+struct ChannelSpec {
+  double length_m = 0.0;
+  SectionType section = SectionType::UnitWidth;
+  double width_m = 1.0;                       // rectangular sections only
+  BoundaryType left = BoundaryType::Wall;     // x = 0
+  BoundaryType right = BoundaryType::Wall;    // x = length
+};
+
+struct BedSpec {
+  BedShape shape = BedShape::Flat;
+  double step_position_m = 0.0;  // bed = step_height for x >= step_position
+  double step_height_m = 0.0;
+  double bump_centre_m = 0.0;    // bed = bump_height (1 - ((x - centre)/half_width)^2) inside
+  double bump_half_width_m = 0.0;
+  double bump_height_m = 0.0;
+};
+
+struct InitialSpec {
+  InitialStateType type = InitialStateType::DamBreak;
+  double dam_position_m = 0.0;
+  double upstream_depth_m = 0.0;     // dam break, x < dam
+  double downstream_depth_m = 0.0;   // dam break, x > dam (0 = dry bed)
+  double surface_elevation_m = 0.0;  // lake at rest
+};
+
+struct ParticleSpec {
+  int count = 0;
+  ParticleSpacing spacing = ParticleSpacing::EqualVolume;
+  double smoothing_ratio = 1.0;  // smoothing length / particle spacing
+  KernelType kernel = KernelType::CubicSpline;
+};
+
+struct NumericsSpec {
+  double cfl = 0.3;
+  double depth_tolerance = 1e-12;  // relative, Newton-Raphson on the wetted area
+  int max_depth_iterations = 50;
+  double dry_depth_m = 1e-3;       // below this a point counts as dry in outputs and norms
+  SurfaceGradient surface_gradient = SurfaceGradient::SurfaceDatum;
+};
+
+struct ViscositySpec {  // Monaghan artificial viscosity
+  double alpha = 1.0;
+  double beta = 0.0;
+};
+
+struct FrictionSpec {  // Manning
+  double manning_n = 0.0;          // s m^(-1/3)
+  double minimum_depth_m = 1e-3;   // depth floor in the friction term
+};
+
+struct OutputSpec {
+  std::vector<double> times_s;     // record times; the final time is always written
+  double grid_spacing_m = 0.0;     // 0 = the finest initial particle spacing
+};
+
+struct Scene {
+  std::string name;
+  std::string source_file;  // empty for the embedded default
+  double duration_s = 0.0;
+  double gravity_m_per_s2 = 9.81;
+  ChannelSpec channel;
+  BedSpec bed;
+  InitialSpec initial;
+  ParticleSpec particles;
+  NumericsSpec numerics;
+  std::optional<ViscositySpec> viscosity;
+  std::optional<FrictionSpec> friction;
+  OutputSpec output;
+};
+
+}  // namespace swesph

@@ -1,0 +1,13 @@
+# One executable per test layer; CTest labels carry the layer name.
+include(GoogleTest)
+foreach(layer unit verification convergence regression extreme)
+  file(GLOB SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*.cpp)
+  if(SOURCES)
+    add_executable(swesph_${layer}_tests ${SOURCES})
+    target_link_libraries(swesph_${layer}_tests PRIVATE swesph_core GTest::gtest_main swesph_warnings)
+    target_compile_definitions(swesph_${layer}_tests PRIVATE SWESPH_BINARY="$<TARGET_FILE:swesph>"
+      SWESPH_CASES_DIR="${PROJECT_SOURCE_DIR}/cases" SWESPH_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+    add_dependencies(swesph_${layer}_tests swesph)
+    gtest_discover_tests(swesph_${layer}_tests PROPERTIES LABELS ${layer} DISCOVERY_TIMEOUT 60)
+  endif()
+endforeach()

@@ -1,0 +1,620 @@
+// Case-file parsing: what a valid case builds, and the exact message each kind of malformed case produces (file,
+// line:column, key path, offending value, what is allowed, a suggestion). Also checks the shipped cases/ and the
+// parameter table that drives validation and the listings.
+#include "scene/case_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "scene/parameter_table.hpp"
+
+namespace swesph {
+namespace {
+
+// A small valid case. Line numbers matter: the tests below assert them. Line 1 is [scene], line 18 the cfl, line 21
+// the output times.
+constexpr std::string_view kBase = R"([scene]
+name = "test_case"
+duration = 6.0
+
+[channel]
+length = 200.0
+
+[initial]
+type = "dam_break"
+dam_position = 100.0
+upstream_depth = 10.0
+downstream_depth = 1.0
+
+[particles]
+count = 8000
+
+[numerics]
+cfl = 0.3
+
+[output]
+times = [2.0, 6.0]
+)";
+
+// kBase with one piece of text replaced; the replacement keeps line numbers as long as it adds no newline.
+std::string with(std::string_view from, std::string_view to, std::string text = std::string(kBase)) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << "test setup: '" << from << "' not in the base case";
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+// The CaseError message that parsing `text` produces (as "case.toml"), or a test failure if it parses.
+std::string error_of(const std::string& text, const std::vector<std::string>& overrides = {}) {
+  try {
+    parse_case(text, "case.toml", overrides);
+  } catch (const CaseError& error) {
+    return error.what();
+  }
+  ADD_FAILURE() << "expected a CaseError, but the case parsed";
+  return {};
+}
+
+// EXPECT_CONTAINS(text, part): the message must contain `part` verbatim; on failure both are printed.
+::testing::AssertionResult contains(const char* text_expression, const char* part_expression, const std::string& text,
+                                    const std::string& part) {
+  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << text_expression << " does not contain " << part_expression
+                                       << "\n  text: " << text << "\n  part: " << part;
+}
+#define EXPECT_CONTAINS(text, part) EXPECT_PRED_FORMAT2(contains, text, part)
+
+// ---- valid cases build what they say -------------------------------------------------------------------------
+
+TEST(CaseFile, BaseCaseBuildsTheSceneItDescribes) {
+  const Scene scene = parse_case(kBase, "case.toml");
+  EXPECT_EQ(scene.name, "test_case");
+  EXPECT_EQ(scene.source_file, "case.toml");
+  EXPECT_DOUBLE_EQ(scene.duration_s, 6.0);
+  EXPECT_DOUBLE_EQ(scene.channel.length_m, 200.0);
+  EXPECT_EQ(scene.initial.type, InitialStateType::DamBreak);
+  EXPECT_DOUBLE_EQ(scene.initial.dam_position_m, 100.0);
+  EXPECT_DOUBLE_EQ(scene.initial.upstream_depth_m, 10.0);
+  EXPECT_DOUBLE_EQ(scene.initial.downstream_depth_m, 1.0);
+  EXPECT_EQ(scene.particles.count, 8000);
+  EXPECT_DOUBLE_EQ(scene.numerics.cfl, 0.3);
+  EXPECT_EQ(scene.output.times_s, (std::vector<double>{2.0, 6.0}));
+}
+
+TEST(CaseFile, AbsentOptionalKeysTakeTheirDefaults) {
+  const Scene scene = parse_case(kBase, "case.toml");
+  EXPECT_DOUBLE_EQ(scene.gravity_m_per_s2, 9.81);
+  EXPECT_EQ(scene.channel.section, SectionType::UnitWidth);
+  EXPECT_DOUBLE_EQ(scene.channel.width_m, 1.0);
+  EXPECT_EQ(scene.channel.left, BoundaryType::Wall);
+  EXPECT_EQ(scene.channel.right, BoundaryType::Wall);
+  EXPECT_EQ(scene.bed.shape, BedShape::Flat);  // no [bed] table: flat bed at 0
+  EXPECT_EQ(scene.particles.spacing, ParticleSpacing::EqualVolume);
+  EXPECT_DOUBLE_EQ(scene.particles.smoothing_ratio, 1.0);
+  EXPECT_EQ(scene.particles.kernel, KernelType::CubicSpline);
+  EXPECT_DOUBLE_EQ(scene.numerics.depth_tolerance, 1e-12);
+  EXPECT_EQ(scene.numerics.max_depth_iterations, 50);
+  EXPECT_DOUBLE_EQ(scene.numerics.dry_depth_m, 1e-3);
+  EXPECT_DOUBLE_EQ(scene.output.grid_spacing_m, 0.0);
+}
+
+TEST(CaseFile, AbsentFrictionTableBuildsNothing) {
+  const Scene scene = parse_case(kBase, "case.toml");
+  EXPECT_FALSE(scene.friction.has_value());
+  EXPECT_FALSE(scene.viscosity.has_value());
+}
+
+TEST(CaseFile, PresentFrictionTableBuildsManningWithDefaults) {
+  const Scene scene = parse_case(std::string(kBase) + "\n[friction]\nmanning_n = 0.012\n", "case.toml");
+  ASSERT_TRUE(scene.friction.has_value());
+  EXPECT_DOUBLE_EQ(scene.friction->manning_n, 0.012);
+  EXPECT_DOUBLE_EQ(scene.friction->minimum_depth_m, 1e-3);
+}
+
+TEST(CaseFile, EmptyViscosityTableBuildsDefaultViscosity) {
+  const Scene scene = parse_case(std::string(kBase) + "\n[viscosity]\n", "case.toml");
+  ASSERT_TRUE(scene.viscosity.has_value());
+  EXPECT_DOUBLE_EQ(scene.viscosity->alpha, 1.0);
+  EXPECT_DOUBLE_EQ(scene.viscosity->beta, 0.0);
+}
+
+TEST(CaseFile, AcceptsIntegerWhereANumberIsExpected) {
+  const Scene scene = parse_case(with("duration = 6.0", "duration = 6"), "case.toml");
+  EXPECT_DOUBLE_EQ(scene.duration_s, 6.0);
+}
+
+TEST(CaseFile, AcceptsDryBedAndDeeperDownstreamWater) {
+  EXPECT_DOUBLE_EQ(parse_case(with("downstream_depth = 1.0", "downstream_depth = 0"), "c").initial.downstream_depth_m,
+                   0.0);
+  EXPECT_DOUBLE_EQ(
+      parse_case(with("downstream_depth = 1.0", "downstream_depth = 12.0"), "c").initial.downstream_depth_m, 12.0);
+}
+
+TEST(CaseFile, MapsOptionStringsToEnums) {
+  std::string text = with("length = 200.0",
+                          "length = 200.0\nsection = \"rectangular\"\nwidth = 2.5\n"
+                          "right_boundary = \"free_outfall\"");
+  text = with("count = 8000", "count = 8000\nspacing = \"uniform\"\nkernel = \"wendland_c2\"", text);
+  const Scene scene = parse_case(text, "case.toml");
+  EXPECT_EQ(scene.channel.section, SectionType::Rectangular);
+  EXPECT_DOUBLE_EQ(scene.channel.width_m, 2.5);
+  EXPECT_EQ(scene.channel.right, BoundaryType::FreeOutfall);
+  EXPECT_EQ(scene.particles.spacing, ParticleSpacing::Uniform);
+  EXPECT_EQ(scene.particles.kernel, KernelType::WendlandC2);
+}
+
+// ---- unknown names -------------------------------------------------------------------------------------------
+
+TEST(CaseFile, RejectsUnknownKeyWithSuggestion) {
+  const std::string message = error_of(with("count = 8000", "cout = 8000"));
+  EXPECT_CONTAINS(message, "case.toml:15:1: unknown key 'particles.cout'; did you mean 'particles.count'?");
+  EXPECT_CONTAINS(message, "[particles] accepts: count, spacing, smoothing_ratio, kernel");
+}
+
+TEST(CaseFile, SuggestsTheTableAMisplacedKeyBelongsIn) {
+  const std::string message = error_of(with("length = 200.0", "length = 200.0\ncfl = 0.3"));
+  EXPECT_CONTAINS(message, "case.toml:7:1: unknown key 'channel.cfl'; did you mean 'numerics.cfl'?");
+}
+
+TEST(CaseFile, RejectsUnknownTableWithSuggestion) {
+  const std::string message = error_of(with("[particles]", "[partciles]"));
+  EXPECT_CONTAINS(message, "case.toml:14:");
+  EXPECT_CONTAINS(message, "unknown table [partciles]; did you mean [particles]?");
+  EXPECT_CONTAINS(message,
+                  "allowed tables: scene, channel, bed, initial, particles, numerics, viscosity, "
+                  "friction, output");
+}
+
+TEST(CaseFile, RejectsKeyOutsideAnyTable) {
+  const std::string message = error_of("gravity = 9.81\n" + std::string(kBase));
+  EXPECT_CONTAINS(message,
+                  "case.toml:1:1: unknown key 'gravity' outside any table; did you mean "
+                  "'scene.gravity'?");
+}
+
+TEST(CaseFile, RejectsTableGivenAsAPlainValue) {
+  const std::string message = error_of("bed = \"flat\"\n" + std::string(kBase));
+  EXPECT_CONTAINS(message, "case.toml:1:1: 'bed' must be a table (a [bed] header), not a string");
+}
+
+// ---- types ---------------------------------------------------------------------------------------------------
+
+TEST(CaseFile, RejectsFloatWhereAnIntegerIsExpected) {
+  const std::string message = error_of(with("count = 8000", "count = 8000.5"));
+  EXPECT_CONTAINS(message,
+                  "case.toml:15:9: particles.count = 8000.5 is a floating-point number; expected "
+                  "an integer");
+}
+
+TEST(CaseFile, RejectsStringWhereANumberIsExpected) {
+  const std::string message = error_of(with("length = 200.0", "length = \"200 m\""));
+  EXPECT_CONTAINS(message, "case.toml:6:10: channel.length = \"200 m\" is a string; expected a number");
+}
+
+TEST(CaseFile, RejectsNonFiniteNumber) {
+  const std::string message = error_of(with("duration = 6.0", "duration = inf"));
+  EXPECT_CONTAINS(message, "case.toml:3:12: scene.duration = inf is not a finite number");
+}
+
+TEST(CaseFile, RejectsTomlSyntaxErrorWithPosition) {
+  const std::string message = error_of(with("cfl = 0.3", "cfl = = 0.3"));
+  EXPECT_CONTAINS(message, "case.toml:18:");
+  EXPECT_CONTAINS(message, "TOML syntax error");
+}
+
+// ---- missing keys and tables ---------------------------------------------------------------------------------
+
+TEST(CaseFile, RejectsMissingRequiredKeyAtItsTableLine) {
+  const std::string message = error_of(with("duration = 6.0\n", "\n"));
+  EXPECT_CONTAINS(message,
+                  "case.toml:1:1: missing required key 'scene.duration' in [scene]; expected a "
+                  "number in s, allowed: > 0 (simulated time)");
+}
+
+TEST(CaseFile, RejectsMissingRequiredTable) {
+  const std::string text = with("[output]\ntimes = [2.0, 6.0]\n", "");
+  const std::string message = error_of(text);
+  EXPECT_CONTAINS(message, "case.toml: missing required table [output]");
+  EXPECT_CONTAINS(message, "keys: times, grid_spacing");
+}
+
+TEST(CaseFile, RejectsFrictionTableWithoutManningCoefficient) {
+  const std::string text = std::string(kBase) + "\n[friction]\nminimum_depth = 0.01\n";
+  const std::string message = error_of(text);
+  EXPECT_CONTAINS(message,
+                  "case.toml:23:1: missing required key 'friction.manning_n' in [friction]; "
+                  "expected a number in s m-1/3, allowed: [0, 1]");
+}
+
+TEST(CaseFile, RejectsStepBedWithoutStepPosition) {
+  const std::string text = with("[initial]", "[bed]\nshape = \"step\"\nstep_height = 1.0\n[initial]");
+  const std::string message = error_of(text);
+  EXPECT_CONTAINS(message,
+                  "case.toml:8:1: missing required key 'bed.step_position' (required if bed.shape "
+                  "= \"step\") in [bed]");
+}
+
+// ---- ranges --------------------------------------------------------------------------------------------------
+
+TEST(CaseFile, RejectsCflOutsideUnitInterval) {
+  EXPECT_CONTAINS(error_of(with("cfl = 0.3", "cfl = 1.5")),
+                  "case.toml:18:7: numerics.cfl = 1.5 is out of range; allowed: (0, 1]");
+  EXPECT_CONTAINS(error_of(with("cfl = 0.3", "cfl = 0")),
+                  "case.toml:18:7: numerics.cfl = 0 is out of range; allowed: (0, 1]");
+  EXPECT_NO_THROW(parse_case(with("cfl = 0.3", "cfl = 1"), "case.toml"));
+}
+
+TEST(CaseFile, RejectsNegativeUpstreamDepth) {
+  EXPECT_CONTAINS(error_of(with("upstream_depth = 10.0", "upstream_depth = -1.0")),
+                  "case.toml:11:18: initial.upstream_depth = -1 is out of range; allowed: > 0 m");
+}
+
+TEST(CaseFile, RejectsNegativeDownstreamDepth) {
+  EXPECT_CONTAINS(error_of(with("downstream_depth = 1.0", "downstream_depth = -0.5")),
+                  "case.toml:12:20: initial.downstream_depth = -0.5 is out of range; allowed: >= 0 m");
+}
+
+TEST(CaseFile, RejectsTooFewParticles) {
+  EXPECT_CONTAINS(error_of(with("count = 8000", "count = 5")),
+                  "case.toml:15:9: particles.count = 5 is out of range; allowed: >= 10");
+}
+
+TEST(CaseFile, RejectsSmoothingRatioOutsideRange) {
+  EXPECT_CONTAINS(error_of(with("count = 8000", "count = 8000\nsmoothing_ratio = 4.0")),
+                  "case.toml:16:19: particles.smoothing_ratio = 4 is out of range; allowed: [0.5, 3]");
+}
+
+TEST(CaseFile, RejectsNonPositiveDuration) {
+  EXPECT_CONTAINS(error_of(with("duration = 6.0", "duration = 0.0")),
+                  "case.toml:3:12: scene.duration = 0 is out of range; allowed: > 0 s");
+}
+
+TEST(CaseFile, RejectsNonPositiveWidth) {
+  EXPECT_CONTAINS(error_of(with("length = 200.0", "length = 200.0\nsection = \"rectangular\"\nwidth = 0.0")),
+                  "case.toml:8:9: channel.width = 0 is out of range; allowed: > 0 m");
+}
+
+TEST(CaseFile, RejectsDepthIterationCapOutsideRange) {
+  EXPECT_CONTAINS(error_of(with("cfl = 0.3", "cfl = 0.3\nmax_depth_iterations = 0")),
+                  "case.toml:19:24: numerics.max_depth_iterations = 0 is out of range; allowed: [1, 1000]");
+}
+
+// ---- allowed strings -----------------------------------------------------------------------------------------
+
+TEST(CaseFile, RejectsUnknownOptionWithSuggestion) {
+  const std::string message = error_of(with("length = 200.0", "length = 200.0\nsection = \"rectangle\""));
+  EXPECT_CONTAINS(message,
+                  "case.toml:7:11: channel.section = \"rectangle\" is not an allowed value; "
+                  "allowed: \"unit_width\", \"rectangular\"; did you mean \"rectangular\"?");
+}
+
+TEST(CaseFile, RejectsKeyThatItsOptionSwitchesOff) {
+  const std::string message = error_of(with("[initial]", "[bed]\nstep_position = 10.0\n[initial]"));
+  EXPECT_CONTAINS(message,
+                  "case.toml:9:17: bed.step_position applies only if bed.shape = \"step\" (here "
+                  "bed.shape = \"flat\"); remove it or set bed.shape = \"step\"");
+}
+
+// ---- rules between parameters --------------------------------------------------------------------------------
+
+TEST(CaseFile, RejectsDamOutsideChannel) {
+  EXPECT_CONTAINS(error_of(with("dam_position = 100.0", "dam_position = 250.0")),
+                  "case.toml:10:16: initial.dam_position = 250 m lies outside the channel; allowed: "
+                  "initial.dam_position inside (0, 200) m (channel.length = 200 m)");
+  // On the end wall is not strictly inside either.
+  EXPECT_CONTAINS(error_of(with("dam_position = 100.0", "dam_position = 0.0")),
+                  "initial.dam_position = 0 m lies outside the channel");
+}
+
+TEST(CaseFile, RejectsStepOutsideChannel) {
+  const std::string text =
+      with("[initial]", "[bed]\nshape = \"step\"\nstep_position = -2.0\nstep_height = 1.0\n[initial]");
+  EXPECT_CONTAINS(error_of(text),
+                  "case.toml:10:17: bed.step_position = -2 m lies outside the channel; "
+                  "allowed: bed.step_position inside (0, 200) m");
+}
+
+TEST(CaseFile, RejectsLakeSurfaceBelowTheBedEverywhere) {
+  std::string text = with("type = \"dam_break\"\ndam_position = 100.0\nupstream_depth = 10.0\ndownstream_depth = 1.0",
+                          "type = \"lake_at_rest\"\nsurface_elevation = 0.5");
+  text = with("[initial]", "[bed]\nshape = \"step\"\nstep_position = 10.0\nstep_height = 1.0\n[initial]", text);
+  EXPECT_NO_THROW(parse_case(text, "case.toml"));  // wet upstream of the step only: still a lake
+  text = with("surface_elevation = 0.5", "surface_elevation = -0.5", text);
+  EXPECT_CONTAINS(error_of(text),
+                  "case.toml:14:21: initial.surface_elevation = -0.5 m leaves the whole "
+                  "channel dry; allowed: above the lowest bed elevation, 0 m");
+}
+
+TEST(CaseFile, RejectsOutputTimeAfterDuration) {
+  EXPECT_CONTAINS(error_of(with("times = [2.0, 6.0]", "times = [2.0, 7.5]")),
+                  "case.toml:21:15: output.times[1] = 7.5 s is after the end of the run; allowed: within "
+                  "[0, 6] s (scene.duration = 6 s)");
+}
+
+TEST(CaseFile, RejectsNegativeOutputTime) {
+  EXPECT_CONTAINS(error_of(with("times = [2.0, 6.0]", "times = [-1.0, 6.0]")),
+                  "case.toml:21:10: output.times[0] = -1 is out of range; allowed: >= 0 s");
+}
+
+TEST(CaseFile, RejectsOutputTimesNotIncreasing) {
+  EXPECT_CONTAINS(error_of(with("times = [2.0, 6.0]", "times = [2.0, 2.0, 6.0]")),
+                  "case.toml:21:15: output.times[1] = 2 s is not after output.times[0] = 2 s; allowed: "
+                  "strictly increasing times");
+}
+
+TEST(CaseFile, RejectsEmptyOutputTimes) {
+  EXPECT_CONTAINS(error_of(with("times = [2.0, 6.0]", "times = []")),
+                  "case.toml:21:9: output.times is empty; allowed: at least one value s");
+}
+
+TEST(CaseFile, RejectsGridSpacingLongerThanChannel) {
+  EXPECT_CONTAINS(error_of(with("times = [2.0, 6.0]", "times = [2.0, 6.0]\ngrid_spacing = 500.0")),
+                  "case.toml:22:16: output.grid_spacing = 500 m is longer than the channel; allowed: "
+                  "[0, 200] m");
+}
+
+TEST(CaseFile, RejectsParticleSpacingLongerThanAWetReach) {
+  // 10 equal-volume particles share 1100 m^2: 110 m^2 each, 110 m apart in the 1 m deep reach, which is 100 m long.
+  EXPECT_CONTAINS(error_of(with("count = 8000", "count = 10")),
+                  "case.toml:15:9: particles.count = 10 gives an initial particle spacing of 110 m downstream "
+                  "of the dam (particles.spacing = \"equal_volume\"), longer than that 100 m reach; allowed: "
+                  "particles.count >= 11 for this case");
+}
+
+// ---- --set overrides -----------------------------------------------------------------------------------------
+
+TEST(CaseFile, SetOverridesAKey) {
+  const Scene scene = parse_case(kBase, "case.toml", {"particles.count=2000", "numerics.cfl = 0.2"});
+  EXPECT_EQ(scene.particles.count, 2000);
+  EXPECT_DOUBLE_EQ(scene.numerics.cfl, 0.2);
+}
+
+TEST(CaseFile, SetTakesTomlStringsAndBareWords) {
+  // The shell turns --set bed.shape="step" into bed.shape=step; both spellings must work.
+  const std::vector<std::string> quoted{"bed.shape=\"step\"", "bed.step_position=50", "bed.step_height=0.5"};
+  EXPECT_EQ(parse_case(kBase, "case.toml", quoted).bed.shape, BedShape::Step);
+  const std::vector<std::string> bare{"bed.shape=step", "bed.step_position=50", "bed.step_height=0.5"};
+  EXPECT_EQ(parse_case(kBase, "case.toml", bare).bed.shape, BedShape::Step);
+}
+
+TEST(CaseFile, SetCanSwitchOnAnOptionalTable) {
+  const Scene scene = parse_case(kBase, "case.toml", {"friction.manning_n=0.02"});
+  ASSERT_TRUE(scene.friction.has_value());
+  EXPECT_DOUBLE_EQ(scene.friction->manning_n, 0.02);
+}
+
+TEST(CaseFile, SetOverridesAnArray) {
+  EXPECT_EQ(parse_case(kBase, "case.toml", {"output.times=[1, 3, 5]"}).output.times_s,
+            (std::vector<double>{1.0, 3.0, 5.0}));
+}
+
+TEST(CaseFile, SetRejectsUnknownKey) {
+  EXPECT_CONTAINS(error_of(std::string(kBase), {"particles.cout=2000"}),
+                  "case.toml: --set particles.cout=2000: unknown key 'particles.cout' in --set; did you mean "
+                  "'particles.count'?");
+}
+
+TEST(CaseFile, SetValueIsValidatedAndBlamedOnTheOverride) {
+  EXPECT_CONTAINS(error_of(std::string(kBase), {"numerics.cfl=2"}),
+                  "case.toml: --set numerics.cfl=2: numerics.cfl = 2 is out of range; allowed: (0, 1]");
+}
+
+TEST(CaseFile, SetRejectsMalformedOverride) {
+  EXPECT_CONTAINS(error_of(std::string(kBase), {"particles.count"}),
+                  "case.toml: --set particles.count: expected key.path=value");
+  EXPECT_CONTAINS(error_of(std::string(kBase), {"particles.count=[1,"}),
+                  "case.toml: --set particles.count=[1,: '[1,' is not a TOML value");
+}
+
+// ---- the default scene and the shipped cases -----------------------------------------------------------------
+
+std::string read_text(const std::filesystem::path& path) {
+  std::ifstream stream(path, std::ios::binary);
+  std::ostringstream text;
+  text << stream.rdbuf();
+  return text.str();
+}
+
+TEST(CaseFile, DefaultSceneMatchesShippedWetCase) {
+  const Scene built_in = default_scene();
+  const Scene shipped = load_case(std::filesystem::path(SWESPH_CASES_DIR) / "dam_break_wet_0.1.toml");
+  EXPECT_TRUE(built_in.source_file.empty());
+  EXPECT_EQ(built_in.name, shipped.name);
+  EXPECT_EQ(built_in.duration_s, shipped.duration_s);
+  EXPECT_EQ(built_in.gravity_m_per_s2, shipped.gravity_m_per_s2);
+  EXPECT_EQ(built_in.channel.length_m, shipped.channel.length_m);
+  EXPECT_EQ(built_in.channel.section, shipped.channel.section);
+  EXPECT_EQ(built_in.channel.width_m, shipped.channel.width_m);
+  EXPECT_EQ(built_in.channel.left, shipped.channel.left);
+  EXPECT_EQ(built_in.channel.right, shipped.channel.right);
+  EXPECT_EQ(built_in.bed.shape, shipped.bed.shape);
+  EXPECT_EQ(built_in.initial.type, shipped.initial.type);
+  EXPECT_EQ(built_in.initial.dam_position_m, shipped.initial.dam_position_m);
+  EXPECT_EQ(built_in.initial.upstream_depth_m, shipped.initial.upstream_depth_m);
+  EXPECT_EQ(built_in.initial.downstream_depth_m, shipped.initial.downstream_depth_m);
+  EXPECT_EQ(built_in.particles.count, shipped.particles.count);
+  EXPECT_EQ(built_in.particles.spacing, shipped.particles.spacing);
+  EXPECT_EQ(built_in.particles.smoothing_ratio, shipped.particles.smoothing_ratio);
+  EXPECT_EQ(built_in.particles.kernel, shipped.particles.kernel);
+  EXPECT_EQ(built_in.numerics.cfl, shipped.numerics.cfl);
+  EXPECT_EQ(built_in.numerics.depth_tolerance, shipped.numerics.depth_tolerance);
+  EXPECT_EQ(built_in.numerics.max_depth_iterations, shipped.numerics.max_depth_iterations);
+  EXPECT_EQ(built_in.numerics.dry_depth_m, shipped.numerics.dry_depth_m);
+  ASSERT_EQ(built_in.viscosity.has_value(), shipped.viscosity.has_value());
+  if (built_in.viscosity) {
+    EXPECT_EQ(built_in.viscosity->alpha, shipped.viscosity->alpha);
+    EXPECT_EQ(built_in.viscosity->beta, shipped.viscosity->beta);
+  }
+  EXPECT_EQ(built_in.friction.has_value(), shipped.friction.has_value());
+  EXPECT_EQ(built_in.output.times_s, shipped.output.times_s);
+  EXPECT_EQ(built_in.output.grid_spacing_m, shipped.output.grid_spacing_m);
+  // And the default is the Stoker ratio 0.1 case it claims to be.
+  EXPECT_EQ(built_in.initial.downstream_depth_m / built_in.initial.upstream_depth_m, 0.1);
+}
+
+TEST(CaseFile, DefaultCaseTextIsTheShippedFile) {
+  EXPECT_EQ(std::string(default_case_text()),
+            read_text(std::filesystem::path(SWESPH_CASES_DIR) / "dam_break_wet_0.1.toml"));
+}
+
+TEST(CaseFile, EveryShippedCaseLoads) {
+  int loaded = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(SWESPH_CASES_DIR)) {
+    if (entry.path().extension() != ".toml") continue;
+    SCOPED_TRACE(entry.path().string());
+    Scene scene;
+    EXPECT_NO_THROW(scene = load_case(entry.path()));
+    EXPECT_EQ(scene.name, entry.path().stem().string());  // the name is the file's stem
+    EXPECT_EQ(scene.source_file, entry.path().string());
+    // Each file opens with the comment block that says what the case is and what it is compared against.
+    EXPECT_EQ(read_text(entry.path()).rfind("# ", 0), 0u);
+    EXPECT_CONTAINS(read_text(entry.path()), "Reference solution");
+    ++loaded;
+  }
+  EXPECT_GE(loaded, 7);
+}
+
+TEST(CaseFile, ShippedCasesMatchTheirDefinitions) {
+  const std::filesystem::path cases(SWESPH_CASES_DIR);
+  const Scene dry = load_case(cases / "dam_break_dry.toml");
+  EXPECT_DOUBLE_EQ(dry.channel.length_m, 7.3);
+  EXPECT_DOUBLE_EQ(dry.initial.dam_position_m, 3.37);
+  EXPECT_DOUBLE_EQ(dry.initial.upstream_depth_m, 0.25);
+  EXPECT_DOUBLE_EQ(dry.initial.downstream_depth_m, 0.0);
+  EXPECT_EQ(dry.channel.right, BoundaryType::FreeOutfall);
+  EXPECT_EQ(dry.particles.count, 674);
+  EXPECT_EQ(dry.output.times_s, (std::vector<double>{0.5, 1.0, 1.5, 2.0}));
+  EXPECT_FALSE(dry.friction.has_value());
+
+  for (const auto& [file, downstream] : std::vector<std::pair<std::string, double>>{
+           {"dam_break_wet_0.1.toml", 1.0}, {"dam_break_wet_0.25.toml", 2.5}, {"dam_break_wet_0.5.toml", 5.0}}) {
+    SCOPED_TRACE(file);
+    const Scene wet = load_case(cases / file);
+    EXPECT_DOUBLE_EQ(wet.channel.length_m, 200.0);
+    EXPECT_DOUBLE_EQ(wet.initial.dam_position_m, 100.0);
+    EXPECT_DOUBLE_EQ(wet.initial.upstream_depth_m, 10.0);
+    EXPECT_DOUBLE_EQ(wet.initial.downstream_depth_m, downstream);
+    EXPECT_EQ(wet.particles.count, 8000);
+    EXPECT_EQ(wet.output.times_s, (std::vector<double>{6.0}));
+  }
+
+  const Scene step = load_case(cases / "dam_break_step.toml");
+  EXPECT_EQ(step.bed.shape, BedShape::Step);
+  EXPECT_DOUBLE_EQ(step.bed.step_position_m, 10.0);
+  EXPECT_DOUBLE_EQ(step.bed.step_height_m, 1.0);
+  EXPECT_DOUBLE_EQ(step.initial.upstream_depth_m, 4.0);
+  EXPECT_DOUBLE_EQ(step.initial.downstream_depth_m, 1.0);
+  EXPECT_EQ(step.particles.count, 2000);
+
+  const Scene bump = load_case(cases / "lake_at_rest_bump.toml");
+  EXPECT_EQ(bump.bed.shape, BedShape::ParabolicBump);
+  EXPECT_DOUBLE_EQ(bump.bed.bump_centre_m, 5.0);
+  EXPECT_DOUBLE_EQ(bump.bed.bump_half_width_m, 2.0);
+  EXPECT_DOUBLE_EQ(bump.bed.bump_height_m, 0.2);
+  EXPECT_DOUBLE_EQ(bump.initial.surface_elevation_m, 0.5);
+  EXPECT_EQ(bump.particles.count, 400);
+  EXPECT_EQ(bump.output.times_s, (std::vector<double>{10.0, 50.0, 100.0}));
+
+  const Scene lake_step = load_case(cases / "lake_at_rest_step.toml");
+  EXPECT_EQ(lake_step.initial.type, InitialStateType::LakeAtRest);
+  EXPECT_DOUBLE_EQ(lake_step.initial.surface_elevation_m, 4.0);
+  EXPECT_EQ(lake_step.particles.count, 2000);
+
+  for (const auto& entry : std::filesystem::directory_iterator(cases)) {
+    if (entry.path().extension() != ".toml") continue;
+    const Scene scene = load_case(entry.path());
+    SCOPED_TRACE(entry.path().string());
+    ASSERT_TRUE(scene.viscosity.has_value());
+    EXPECT_DOUBLE_EQ(scene.viscosity->alpha, 1.0);
+    EXPECT_DOUBLE_EQ(scene.numerics.cfl, 0.3);
+    EXPECT_DOUBLE_EQ(scene.particles.smoothing_ratio, 1.0);
+  }
+}
+
+TEST(CaseFile, LoadReportsMissingFile) {
+  try {
+    load_case("/nonexistent/where.toml");
+    ADD_FAILURE() << "expected a CaseError";
+  } catch (const CaseError& error) {
+    EXPECT_CONTAINS(std::string(error.what()), "/nonexistent/where.toml: cannot read case file: no such file");
+  }
+}
+
+TEST(CaseFile, LoadNamesTheFileInMessages) {
+  const auto path = std::filesystem::temp_directory_path() / "swesph_case_file_test_bad.toml";
+  std::ofstream(path) << with("cfl = 0.3", "cfl = 7");
+  try {
+    load_case(path);
+    ADD_FAILURE() << "expected a CaseError";
+  } catch (const CaseError& error) {
+    EXPECT_CONTAINS(std::string(error.what()), path.string() + ":18:7: numerics.cfl = 7 is out of range");
+  }
+  std::filesystem::remove(path);
+}
+
+// ---- the parameter table -------------------------------------------------------------------------------------
+
+TEST(ParameterTable, EveryParameterIsDescribedAndBelongsToAKnownTable) {
+  for (const auto& spec : case_parameters()) {
+    SCOPED_TRACE(std::string(spec.path));
+    EXPECT_NE(find_table(spec.table()), nullptr);
+    EXPECT_FALSE(spec.description.empty());
+    const bool textual = spec.kind == ValueKind::Text || spec.kind == ValueKind::Choice;
+    EXPECT_EQ(spec.unit.empty(), textual) << "numbers carry a unit (\"-\" if dimensionless), strings none";
+    if (spec.kind == ValueKind::Choice) {
+      EXPECT_FALSE(spec.choices.empty());
+    }
+  }
+}
+
+TEST(ParameterTable, DefaultsLieInTheirOwnRanges) {
+  for (const auto& spec : case_parameters()) {
+    SCOPED_TRACE(std::string(spec.path));
+    if (spec.required) continue;
+    if (spec.kind == ValueKind::Real || spec.kind == ValueKind::Integer) {
+      EXPECT_TRUE(spec.range.contains(spec.default_number));
+    }
+    if (spec.kind == ValueKind::Choice) {
+      EXPECT_NE(std::find(spec.choices.begin(), spec.choices.end(), spec.default_text), spec.choices.end());
+    }
+  }
+}
+
+TEST(ParameterTable, ControllingOptionComesBeforeTheKeysItSwitches) {
+  const auto& parameters = case_parameters();
+  for (std::size_t i = 0; i < parameters.size(); ++i) {
+    if (!parameters[i].applies_when) continue;
+    SCOPED_TRACE(std::string(parameters[i].path));
+    const auto* controller = find_parameter(parameters[i].applies_when->key);
+    ASSERT_NE(controller, nullptr);
+    EXPECT_LT(controller, &parameters[i]);
+    EXPECT_NE(std::find(controller->choices.begin(), controller->choices.end(), parameters[i].applies_when->equals),
+              controller->choices.end());
+  }
+}
+
+TEST(ParameterTable, ListingAndMarkdownNameEveryParameter) {
+  const std::string listing = describe_parameters();
+  const std::string markdown = parameters_markdown();
+  for (const auto& spec : case_parameters()) {
+    EXPECT_CONTAINS(listing, std::string(spec.path));
+    // Built by append: GCC 12 -O2 gives a false -Wrestrict on "`" + std::string + "`" (GCC bug 105329).
+    std::string cell = "| `";
+    cell.append(spec.path).append("` |");
+    EXPECT_CONTAINS(markdown, cell);
+  }
+  EXPECT_CONTAINS(listing, "numerics.cfl");
+  EXPECT_CONTAINS(listing, "(0, 1]");
+  EXPECT_CONTAINS(markdown, "| `numerics.cfl` | - | 0.3 | (0, 1] |");
+  EXPECT_CONTAINS(markdown, "| `channel.section` |  | \"unit_width\" | \"unit_width\" \\| \"rectangular\" |");
+  EXPECT_CONTAINS(markdown, "| `bed.step_position` | m | required if bed.shape = \"step\" |");
+}
+
+}  // namespace
+}  // namespace swesph

@@ -1,0 +1,588 @@
+// Unit tests of the profile output: Shepard-normalised SPH interpolation onto chainage points, the netCDF-C
+// wrapper's error reporting, and the profile file (read back with netCDF-C, ncdump and xarray; records survive
+// a killed writer; an existing file is never clobbered without --overwrite).
+#include <gtest/gtest.h>
+#include <netcdf.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "output/netcdf_file.hpp"
+#include "output/profile_interpolation.hpp"
+#include "output/profile_writer.hpp"
+
+// The suites are named for the classes they test (ProfileWriter.*, NetcdfFile.*), so the fixtures take those
+// names here, outside namespace swesph, and the classes themselves are spelled swesph::ProfileWriter and
+// swesph::NetcdfFile.
+namespace {
+
+using swesph::ascii_only;
+using swesph::DimensionId;
+using swesph::interpolate_profile;
+using swesph::OutputError;
+using swesph::ParticleView;
+using swesph::ProfileFields;
+
+// ---------------------------------------------------------------------------------------------------------------
+// Particle lattices
+
+struct ParticleColumns {
+  std::vector<double> position_m, volume, depth_m, smoothing_length_m, velocity_m_per_s;
+
+  ParticleView view() const {
+    return ParticleView{position_m, volume, depth_m, smoothing_length_m, velocity_m_per_s};
+  }
+};
+
+// Equal-volume particles at the centres of cells of width spacing_m over [start_m, end_m], holding a uniform
+// depth and velocity in a rectangular channel of width width_m.
+ParticleColumns uniform_lattice(double start_m, double end_m, double spacing_m, double depth_m,
+                                double velocity_m_per_s, double width_m, double smoothing_ratio) {
+  ParticleColumns particles;
+  const auto count = static_cast<std::size_t>(std::llround((end_m - start_m) / spacing_m));
+  for (std::size_t k = 0; k < count; ++k) {
+    particles.position_m.push_back(start_m + (static_cast<double>(k) + 0.5) * spacing_m);
+    particles.volume.push_back(depth_m * width_m * spacing_m);
+    particles.depth_m.push_back(depth_m);
+    particles.smoothing_length_m.push_back(smoothing_ratio * spacing_m);
+    particles.velocity_m_per_s.push_back(velocity_m_per_s);
+  }
+  return particles;
+}
+
+std::vector<double> evenly_spaced(double start_m, double end_m, std::size_t count) {
+  std::vector<double> points(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    points[i] = start_m + (end_m - start_m) * static_cast<double>(i) / static_cast<double>(count - 1);
+  }
+  return points;
+}
+
+double sloping_bed(double x_m) { return 0.2 + 0.01 * x_m; }
+
+// ---------------------------------------------------------------------------------------------------------------
+// Interpolation
+
+TEST(ProfileInterpolation, ReproducesUniformState) {
+  const double depth_m = 0.7, velocity_m_per_s = 1.3, width_m = 2.0, spacing_m = 0.05;
+  // l/dx = 1.5: the ratio at which the plain SPH sum is biased by O(1e-3) on a lattice; Shepard is not.
+  const ParticleColumns particles = uniform_lattice(0.0, 10.0, spacing_m, depth_m, velocity_m_per_s, width_m, 1.5);
+  const std::vector<double> chainage = evenly_spaced(1.0, 9.0, 81);
+
+  const ProfileFields fields = interpolate_profile(chainage, particles.view(), 1e-3, sloping_bed,
+                                                   [&](double) { return width_m; });
+
+  ASSERT_EQ(fields.water_depth_m.size(), chainage.size());
+  for (std::size_t i = 0; i < chainage.size(); ++i) {
+    SCOPED_TRACE("chainage " + std::to_string(chainage[i]) + " m");
+    EXPECT_NEAR(fields.water_depth_m[i], depth_m, 1e-12);
+    EXPECT_NEAR(fields.velocity_m_per_s[i], velocity_m_per_s, 1e-12);
+    EXPECT_EQ(fields.bed_elevation_m[i], sloping_bed(chainage[i]));
+    EXPECT_NEAR(fields.water_surface_elevation_m[i], depth_m + sloping_bed(chainage[i]), 1e-12);
+    EXPECT_NEAR(fields.discharge_m3_per_s[i], depth_m * width_m * velocity_m_per_s, 1e-12);
+    EXPECT_EQ(fields.wet[i], 1);
+  }
+}
+
+TEST(ProfileInterpolation, KeepsUniformDepthUpToTheFront) {
+  // At the edge of a uniform block of particles the kernel is half truncated: the plain summation gives half the
+  // depth there, the Shepard-normalised interpolation the true depth.
+  const double depth_m = 0.25, spacing_m = 0.025, smoothing_m = 1.0 * spacing_m;
+  const ParticleColumns particles = uniform_lattice(0.0, 3.0, spacing_m, depth_m, 0.0, 1.0, 1.0);
+  const double front_m = 3.0;  // the block's edge, half a spacing beyond its last particle
+  const std::vector<double> chainage{front_m};
+
+  const ProfileFields fields =
+      interpolate_profile(chainage, particles.view(), 1e-3, [](double) { return 0.0; }, [](double) { return 1.0; });
+
+  double summation_depth_m = 0.0;  // the biased estimate, for contrast: sum_j V_j W / width
+  for (std::size_t j = 0; j < particles.position_m.size(); ++j) {
+    const double q = std::abs(front_m - particles.position_m[j]) / smoothing_m;
+    const double shape = q < 1.0 ? 1.0 - 1.5 * q * q + 0.75 * q * q * q : q < 2.0 ? 0.25 * std::pow(2.0 - q, 3) : 0.0;
+    const double kernel = 2.0 / (3.0 * smoothing_m) * shape;
+    summation_depth_m += particles.volume[j] * kernel;
+  }
+  EXPECT_NEAR(summation_depth_m, 0.5 * depth_m, 1e-3);
+  EXPECT_NEAR(fields.water_depth_m[0], depth_m, 1e-12);
+}
+
+TEST(ProfileInterpolation, MarksDryPointsBeyondFront) {
+  const double spacing_m = 0.05, smoothing_ratio = 1.2;
+  const ParticleColumns particles = uniform_lattice(0.0, 5.0, spacing_m, 0.4, 0.9, 1.0, smoothing_ratio);
+  const double front_m = 5.0, support_m = 2.0 * smoothing_ratio * spacing_m;
+  const std::vector<double> chainage = evenly_spaced(0.0, 10.0, 41);
+
+  const ProfileFields fields = interpolate_profile(chainage, particles.view(), 1e-3, sloping_bed,
+                                                   [](double) { return 1.0; });
+
+  std::size_t dry_points = 0;
+  for (std::size_t i = 0; i < chainage.size(); ++i) {
+    SCOPED_TRACE("chainage " + std::to_string(chainage[i]) + " m");
+    EXPECT_EQ(fields.bed_elevation_m[i], sloping_bed(chainage[i]));  // the bed is filled wet or dry
+    if (chainage[i] > front_m + support_m) {
+      ++dry_points;
+      EXPECT_EQ(fields.wet[i], 0);
+      EXPECT_EQ(fields.water_depth_m[i], 0.0);
+      EXPECT_TRUE(std::isnan(fields.velocity_m_per_s[i]));
+      EXPECT_TRUE(std::isnan(fields.water_surface_elevation_m[i]));
+      EXPECT_TRUE(std::isnan(fields.discharge_m3_per_s[i]));
+    } else if (chainage[i] < front_m) {
+      EXPECT_EQ(fields.wet[i], 1);
+      EXPECT_NEAR(fields.water_depth_m[i], 0.4, 1e-12);
+    }
+  }
+  EXPECT_EQ(dry_points, 20u);
+}
+
+TEST(ProfileInterpolation, TreatsDepthBelowDryThresholdAsDry) {
+  const ParticleColumns film = uniform_lattice(0.0, 2.0, 0.05, 5e-4, 0.3, 1.0, 1.0);
+  const std::vector<double> chainage = evenly_spaced(0.5, 1.5, 11);
+
+  const ProfileFields fields =
+      interpolate_profile(chainage, film.view(), 1e-3, sloping_bed, [](double) { return 1.0; });
+
+  for (std::size_t i = 0; i < chainage.size(); ++i) {
+    EXPECT_EQ(fields.wet[i], 0);
+    EXPECT_EQ(fields.water_depth_m[i], 0.0);
+    EXPECT_TRUE(std::isnan(fields.velocity_m_per_s[i]));
+  }
+}
+
+TEST(ProfileInterpolation, NoParticlesMeansEveryPointIsDry) {
+  const ParticleColumns none;
+  const std::vector<double> chainage = evenly_spaced(0.0, 1.0, 5);
+
+  const ProfileFields fields =
+      interpolate_profile(chainage, none.view(), 1e-3, sloping_bed, [](double) { return 1.0; });
+
+  for (std::size_t i = 0; i < chainage.size(); ++i) {
+    EXPECT_EQ(fields.wet[i], 0);
+    EXPECT_EQ(fields.bed_elevation_m[i], sloping_bed(chainage[i]));
+  }
+}
+
+TEST(ProfileInterpolation, RejectsUnsortedOrInconsistentParticles) {
+  ParticleColumns particles = uniform_lattice(0.0, 1.0, 0.1, 0.5, 0.0, 1.0, 1.0);
+  const std::vector<double> chainage{0.5};
+  const auto interpolate = [&] {
+    interpolate_profile(chainage, particles.view(), 1e-3, sloping_bed, [](double) { return 1.0; });
+  };
+
+  std::swap(particles.position_m[2], particles.position_m[3]);
+  EXPECT_THROW(interpolate(), std::invalid_argument);
+  std::swap(particles.position_m[2], particles.position_m[3]);
+
+  particles.volume.pop_back();
+  EXPECT_THROW(interpolate(), std::invalid_argument);
+  particles.volume.push_back(0.05);
+
+  particles.smoothing_length_m[4] = 0.0;
+  EXPECT_THROW(interpolate(), std::invalid_argument);
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// Files
+
+// A fresh directory per test, removed afterwards.
+class TemporaryDirectoryTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    directory_ = std::filesystem::temp_directory_path() /
+                 ("swesph_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
+                  std::to_string(::getpid()));
+    std::filesystem::remove_all(directory_);
+    std::filesystem::create_directories(directory_);
+  }
+  void TearDown() override {
+    std::error_code ignored;
+    std::filesystem::remove_all(directory_, ignored);
+  }
+  std::filesystem::path file(const std::string& name) const { return directory_ / name; }
+
+  std::filesystem::path directory_;
+};
+
+class NetcdfFile : public TemporaryDirectoryTest {};
+class ProfileWriter : public TemporaryDirectoryTest {};
+
+TEST_F(NetcdfFile, ErrorNamesFileVariableAndReason) {
+  const std::filesystem::path path = file("errors.nc");
+  swesph::NetcdfFile netcdf = swesph::NetcdfFile::create(path, swesph::NetcdfFile::CreateMode::FailIfExists);
+  const DimensionId x = netcdf.define_dimension("x", 3);
+  netcdf.define_variable("bed", NC_FLOAT, std::array{x});
+  try {
+    netcdf.define_variable("bed", NC_FLOAT, std::array{x});
+    FAIL() << "defining a variable twice must throw";
+  } catch (const OutputError& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find(path.string()), std::string::npos) << message;
+    EXPECT_NE(message.find("'bed'"), std::string::npos) << message;
+    EXPECT_NE(message.find(nc_strerror(NC_ENAMEINUSE)), std::string::npos) << message;
+  }
+}
+
+TEST(AsciiOnly, ReplacesEachNonAsciiCodePointWithOneQuestionMark) {
+  EXPECT_EQ(ascii_only("M\xC3\xBCller \xE2\x80\x93 \xF0\x9F\x8C\x8A ok"), "M?ller ? ? ok");
+  EXPECT_EQ(ascii_only("plain ASCII\n"), "plain ASCII\n");
+}
+
+constexpr std::size_t sample_point_count = 10;
+
+std::vector<double> sample_chainage() { return evenly_spaced(0.0, 9.0, sample_point_count); }
+
+// A front advancing one point per record: points 0 .. 4 + record are wet, the rest dry (NaN fields).
+ProfileFields sample_fields(std::size_t record) {
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  ProfileFields fields;
+  for (std::size_t i = 0; i < sample_point_count; ++i) {
+    const double x = static_cast<double>(i);
+    const bool wet = i < 5 + record;
+    const double depth = 0.1 * (x + 1.0) + 0.01 * static_cast<double>(record) + 1.0 / 3.0;
+    const double velocity = 0.5 + 0.1 * x - 0.05 * static_cast<double>(record);
+    fields.bed_elevation_m.push_back(sloping_bed(x));
+    fields.water_depth_m.push_back(wet ? depth : 0.0);
+    fields.water_surface_elevation_m.push_back(wet ? depth + sloping_bed(x) : nan);
+    fields.velocity_m_per_s.push_back(wet ? velocity : nan);
+    fields.discharge_m3_per_s.push_back(wet ? depth * 2.0 * velocity : nan);
+    fields.wet.push_back(wet ? 1 : 0);
+  }
+  return fields;
+}
+
+const std::vector<double> sample_times_s{0.0, 0.5, 1.25};
+
+swesph::ProfileWriter::Metadata sample_metadata() {
+  return {"unit test profiles", "/cases/dam_break_dry.toml", "dam_break_dry", ""};
+}
+
+void write_sample_file(const std::filesystem::path& path, std::size_t records) {
+  const std::vector<double> chainage = sample_chainage();
+  swesph::ProfileWriter writer(path, chainage, sample_metadata(), /*overwrite=*/false);
+  for (std::size_t r = 0; r < records; ++r) writer.write_record(sample_times_s[r], sample_fields(r));
+  writer.close();
+}
+
+// Reading back through netCDF-C itself, not through the wrapper under test.
+struct ReadOnlyFile {
+  explicit ReadOnlyFile(const std::filesystem::path& path) { status = nc_open(path.c_str(), NC_NOWRITE, &ncid); }
+  ~ReadOnlyFile() {
+    if (status == NC_NOERR) nc_close(ncid);
+  }
+  ReadOnlyFile(const ReadOnlyFile&) = delete;
+  ReadOnlyFile& operator=(const ReadOnlyFile&) = delete;
+
+  std::size_t dimension_length(const char* name) const {
+    int dimension = -1;
+    std::size_t length = 0;
+    EXPECT_EQ(nc_inq_dimid(ncid, name, &dimension), NC_NOERR) << name;
+    EXPECT_EQ(nc_inq_dimlen(ncid, dimension, &length), NC_NOERR) << name;
+    return length;
+  }
+  int variable(const char* name) const {
+    int id = -1;
+    EXPECT_EQ(nc_inq_varid(ncid, name, &id), NC_NOERR) << name;
+    return id;
+  }
+  std::vector<double> doubles(const char* name, std::size_t count) const {
+    std::vector<double> values(count);
+    EXPECT_EQ(nc_get_var_double(ncid, variable(name), values.data()), NC_NOERR) << name;
+    return values;
+  }
+  std::vector<float> floats(const char* name, std::size_t count) const {
+    std::vector<float> values(count);
+    EXPECT_EQ(nc_get_var_float(ncid, variable(name), values.data()), NC_NOERR) << name;
+    return values;
+  }
+  std::vector<signed char> bytes(const char* name, std::size_t count) const {
+    std::vector<signed char> values(count);
+    EXPECT_EQ(nc_get_var_schar(ncid, variable(name), values.data()), NC_NOERR) << name;
+    return values;
+  }
+
+  int ncid = -1;
+  int status = NC_NOERR;
+};
+
+// Every value of the first `records` records of the sample, as a reader sees it: floats, dry nodes filled.
+void expect_sample_records(const ReadOnlyFile& netcdf, std::size_t records) {
+  constexpr float fill = -9999.0f;
+  const std::size_t n = sample_point_count;
+  EXPECT_EQ(netcdf.doubles("time", records),
+            std::vector<double>(sample_times_s.begin(), sample_times_s.begin() + static_cast<long>(records)));
+  EXPECT_EQ(netcdf.doubles("chainage", n), sample_chainage());
+  const std::vector<float> bed = netcdf.floats("mesh1d_node_z", n);
+  const std::vector<float> depth = netcdf.floats("water_depth", records * n);
+  const std::vector<float> surface = netcdf.floats("water_surface_elevation", records * n);
+  const std::vector<float> velocity = netcdf.floats("velocity", records * n);
+  const std::vector<float> discharge = netcdf.floats("discharge", records * n);
+  const std::vector<signed char> wet = netcdf.bytes("wet", records * n);
+  const auto as_stored = [&](double value) { return std::isnan(value) ? fill : static_cast<float>(value); };
+  for (std::size_t r = 0; r < records; ++r) {
+    const ProfileFields expected = sample_fields(r);
+    for (std::size_t i = 0; i < n; ++i) {
+      SCOPED_TRACE("record " + std::to_string(r) + ", point " + std::to_string(i));
+      const std::size_t k = r * n + i;
+      EXPECT_EQ(bed[i], as_stored(expected.bed_elevation_m[i]));
+      EXPECT_EQ(depth[k], as_stored(expected.water_depth_m[i]));
+      EXPECT_EQ(surface[k], as_stored(expected.water_surface_elevation_m[i]));
+      EXPECT_EQ(velocity[k], as_stored(expected.velocity_m_per_s[i]));
+      EXPECT_EQ(discharge[k], as_stored(expected.discharge_m3_per_s[i]));
+      EXPECT_EQ(wet[k], expected.wet[i]);
+    }
+  }
+}
+
+TEST_F(ProfileWriter, ReadBackMatchesWrittenValues) {
+  const std::filesystem::path path = file("profiles.nc");
+  const std::vector<double> chainage = sample_chainage();
+  {
+    swesph::ProfileWriter writer(path, chainage, sample_metadata(), false);
+    for (std::size_t r = 0; r < 3; ++r) {
+      writer.write_record(sample_times_s[r], sample_fields(r));
+      EXPECT_EQ(writer.records_written(), r + 1);
+    }
+  }  // closed by the destructor
+
+  const ReadOnlyFile netcdf(path);
+  ASSERT_EQ(netcdf.status, NC_NOERR) << nc_strerror(netcdf.status);
+  int format = 0;
+  ASSERT_EQ(nc_inq_format(netcdf.ncid, &format), NC_NOERR);
+  EXPECT_EQ(format, NC_FORMAT_NETCDF4);
+
+  EXPECT_EQ(netcdf.dimension_length("time"), 3u);
+  EXPECT_EQ(netcdf.dimension_length("chainage"), sample_point_count);
+  int unlimited_count = 0;
+  int unlimited_ids[NC_MAX_DIMS];
+  ASSERT_EQ(nc_inq_unlimdims(netcdf.ncid, &unlimited_count, unlimited_ids), NC_NOERR);
+  ASSERT_EQ(unlimited_count, 1);
+  char unlimited_name[NC_MAX_NAME + 1] = {};
+  ASSERT_EQ(nc_inq_dimname(netcdf.ncid, unlimited_ids[0], unlimited_name), NC_NOERR);
+  EXPECT_STREQ(unlimited_name, "time");
+
+  int depth_dimensions = 0;
+  ASSERT_EQ(nc_inq_varndims(netcdf.ncid, netcdf.variable("water_depth"), &depth_dimensions), NC_NOERR);
+  EXPECT_EQ(depth_dimensions, 2);
+  nc_type depth_type = NC_NAT;
+  ASSERT_EQ(nc_inq_vartype(netcdf.ncid, netcdf.variable("water_depth"), &depth_type), NC_NOERR);
+  EXPECT_EQ(depth_type, NC_FLOAT);
+
+  expect_sample_records(netcdf, 3);
+}
+
+std::string read_whole_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST_F(ProfileWriter, RefusesToOverwriteExistingFile) {
+  const std::filesystem::path path = file("precious.nc");
+  std::ofstream(path) << "results of a three-day run\n";
+  const auto modified = std::filesystem::last_write_time(path);
+
+  try {
+    swesph::ProfileWriter writer(path, sample_chainage(), sample_metadata(), /*overwrite=*/false);
+    FAIL() << "an existing file must not be overwritten without overwrite = true";
+  } catch (const OutputError& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find(path.string()), std::string::npos) << message;
+    EXPECT_NE(message.find("--overwrite"), std::string::npos) << message;
+    EXPECT_NE(message.find("-o path"), std::string::npos) << message;
+  }
+  EXPECT_EQ(read_whole_file(path), "results of a three-day run\n");
+  EXPECT_EQ(std::filesystem::last_write_time(path), modified);
+}
+
+TEST_F(ProfileWriter, OverwritesExistingFileWhenAsked) {
+  const std::filesystem::path path = file("old.nc");
+  std::ofstream(path) << "stale";
+  {
+    swesph::ProfileWriter writer(path, sample_chainage(), sample_metadata(), /*overwrite=*/true);
+    writer.write_record(0.0, sample_fields(0));
+  }
+  const ReadOnlyFile netcdf(path);
+  ASSERT_EQ(netcdf.status, NC_NOERR) << nc_strerror(netcdf.status);
+  EXPECT_EQ(netcdf.dimension_length("time"), 1u);
+}
+
+TEST_F(ProfileWriter, RejectsInconsistentRecords) {
+  swesph::ProfileWriter writer(file("profiles.nc"), sample_chainage(), sample_metadata(), false);
+  ProfileFields short_record = sample_fields(0);
+  short_record.velocity_m_per_s.pop_back();
+  EXPECT_THROW(writer.write_record(0.0, short_record), OutputError);
+
+  writer.write_record(1.0, sample_fields(0));
+  EXPECT_THROW(writer.write_record(1.0, sample_fields(1)), OutputError);  // time must advance
+  ProfileFields moved_bed = sample_fields(1);
+  moved_bed.bed_elevation_m[3] += 0.1;
+  EXPECT_THROW(writer.write_record(2.0, moved_bed), OutputError);  // the stored bed is time-independent
+  EXPECT_EQ(writer.records_written(), 1u);
+}
+
+TEST_F(ProfileWriter, RejectsUnorderedChainageWithoutCreatingAFile) {
+  const std::filesystem::path path = file("unordered.nc");
+  const std::vector<double> chainage{0.0, 2.0, 1.0};
+  EXPECT_THROW(swesph::ProfileWriter(path, chainage, sample_metadata(), false), OutputError);
+  EXPECT_FALSE(std::filesystem::exists(path));
+}
+
+TEST_F(ProfileWriter, RecordsSurviveWithoutClose) {
+  const std::filesystem::path path = file("killed.nc");
+  const pid_t child = ::fork();
+  ASSERT_NE(child, -1);
+  if (child == 0) {
+    // The child must leave through SIGKILL with the writer still open: no destructor, no nc_close, no atexit.
+    try {
+      const std::vector<double> chainage = sample_chainage();
+      swesph::ProfileWriter writer(path, chainage, sample_metadata(), false);
+      writer.write_record(sample_times_s[0], sample_fields(0));
+      writer.write_record(sample_times_s[1], sample_fields(1));
+      ::raise(SIGKILL);
+    } catch (...) {
+    }
+    ::_exit(1);
+  }
+  int wait_status = 0;
+  ASSERT_EQ(::waitpid(child, &wait_status, 0), child);
+  ASSERT_TRUE(WIFSIGNALED(wait_status)) << "the child failed before it could be killed";
+  EXPECT_EQ(WTERMSIG(wait_status), SIGKILL);
+
+  const ReadOnlyFile netcdf(path);
+  ASSERT_EQ(netcdf.status, NC_NOERR) << nc_strerror(netcdf.status);
+  EXPECT_EQ(netcdf.dimension_length("time"), 2u);
+  expect_sample_records(netcdf, 2);
+}
+
+// Runs a shell command; returns its exit status and its standard output.
+struct CommandResult {
+  int exit_status = -1;
+  std::string output;
+};
+CommandResult run_command(const std::string& command) {
+  CommandResult result;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (pipe == nullptr) return result;
+  char buffer[4096];
+  std::size_t read = 0;
+  while ((read = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) result.output.append(buffer, read);
+  const int status = ::pclose(pipe);
+  result.exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+bool has_ncdump() { return std::system("command -v ncdump > /dev/null 2>&1") == 0; }
+
+TEST_F(ProfileWriter, HeaderHasStandardNames) {
+  if (!has_ncdump()) GTEST_SKIP() << "ncdump (netcdf-bin) not installed";
+  const std::filesystem::path path = file("header.nc");
+  write_sample_file(path, 2);
+  const CommandResult ncdump = run_command("ncdump -h '" + path.string() + "'");
+  ASSERT_EQ(ncdump.exit_status, 0) << ncdump.output;
+  const std::string* header = &ncdump.output;
+
+  for (const char* line : {
+           "time = UNLIMITED ; // (2 currently)",
+           "chainage = 10 ;",
+           "double time(time) ;",
+           "time:units = \"seconds since 1970-01-01 00:00:00\" ;",
+           "time:calendar = \"standard\" ;",
+           "double chainage(chainage) ;",
+           "chainage:units = \"m\" ;",
+           "float mesh1d_node_z(chainage) ;",
+           "mesh1d_node_z:standard_name = \"ground_level_altitude\" ;",
+           "mesh1d_node_z:positive = \"up\" ;",
+           "float water_depth(time, chainage) ;",
+           "water_depth:_FillValue = -9999.f ;",
+           "water_depth:standard_name = \"sea_floor_depth_below_sea_surface\" ;",
+           "water_depth:units = \"m\" ;",
+           "water_surface_elevation:standard_name = \"water_surface_height_above_reference_datum\" ;",
+           "velocity:standard_name = \"sea_water_x_velocity\" ;",
+           "velocity:units = \"m s-1\" ;",
+           "discharge:standard_name = \"water_volume_transport_in_river_channel\" ;",
+           "discharge:units = \"m3 s-1\" ;",
+           "byte wet(time, chainage) ;",
+           "wet:flag_values = 0b, 1b ;",
+           "wet:flag_meanings = \"dry wet\" ;",
+           ":Conventions = \"CF-1.8\" ;",
+           ":title = \"unit test profiles\" ;",
+       }) {
+    EXPECT_NE(header->find(line), std::string::npos) << "missing: " << line << "\n" << *header;
+  }
+  for (const char* absent : {"chainage:_FillValue", "chainage:axis", "time:_FillValue"}) {
+    EXPECT_EQ(header->find(absent), std::string::npos) << "unexpected: " << absent << "\n" << *header;
+  }
+  for (const char* variable : {"water_depth", "water_surface_elevation", "mesh1d_node_z", "velocity", "discharge",
+                               "wet", "time", "chainage"}) {
+    EXPECT_NE(header->find(std::string(variable) + ":long_name"), std::string::npos) << variable;
+    EXPECT_NE(header->find(std::string(variable) + ":units"), std::string::npos) << variable;
+  }
+}
+
+TEST_F(ProfileWriter, StoresRecordsInCompressedOneRecordChunks) {
+  if (!has_ncdump()) GTEST_SKIP() << "ncdump (netcdf-bin) not installed";
+  const std::filesystem::path path = file("chunks.nc");
+  write_sample_file(path, 1);
+  const CommandResult ncdump = run_command("ncdump -hs '" + path.string() + "'");
+  ASSERT_EQ(ncdump.exit_status, 0) << ncdump.output;
+  const std::string* header = &ncdump.output;
+  for (const char* variable : {"water_depth", "water_surface_elevation", "velocity", "discharge", "wet"}) {
+    const std::string name(variable);
+    EXPECT_NE(header->find(name + ":_ChunkSizes = 1, 10 ;"), std::string::npos) << name << "\n" << *header;
+    EXPECT_NE(header->find(name + ":_DeflateLevel = 2 ;"), std::string::npos) << name;
+    EXPECT_NE(header->find(name + ":_Shuffle = \"true\" ;"), std::string::npos) << name;
+  }
+  EXPECT_NE(header->find(":_Format = \"netCDF-4\" ;"), std::string::npos);
+}
+
+bool python_has_xarray() {
+  return std::system("/usr/bin/python3 -c 'import xarray, netCDF4' > /dev/null 2>&1") == 0;
+}
+
+TEST_F(ProfileWriter, XarrayDecodes) {
+  if (!python_has_xarray()) GTEST_SKIP() << "/usr/bin/python3 lacks xarray or netCDF4";
+  const std::filesystem::path path = file("xarray.nc");
+  write_sample_file(path, 3);
+
+  // The checks run as a script file: no shell quoting of the Python source.
+  const std::filesystem::path script = file("check_xarray.py");
+  std::ofstream(script) << R"(import sys
+import numpy as np
+import xarray as xr
+with xr.open_dataset(sys.argv[1]) as ds:
+    assert ds.time.dtype.kind == "M", ds.time.dtype
+    expected = np.datetime64("1970-01-01T00:00:00") + (np.array([0.0, 0.5, 1.25]) * 1e9).astype("timedelta64[ns]")
+    assert (ds.time.values == expected).all(), ds.time.values
+    assert ds.sizes["chainage"] == 10 and ds.sizes["time"] == 3, dict(ds.sizes)
+    last = ds.isel(time=-1)
+    # record 2: points 0..6 wet, 7..9 dry
+    assert np.isnan(last.velocity.sel(chainage=8.0).item())
+    assert np.isnan(last.water_surface_elevation.sel(chainage=9.0).item())
+    assert np.isnan(last.discharge.sel(chainage=7.0).item())
+    assert last.water_depth.sel(chainage=8.0).item() == 0.0
+    assert int(last.wet.sel(chainage=8.0)) == 0 and int(last.wet.sel(chainage=6.0)) == 1
+    assert ds.wet.dtype == np.int8, ds.wet.dtype
+    depth = ds.water_depth.sel(time=np.datetime64("1970-01-01T00:00:00.500", "ns"), chainage=2.0).item()
+    assert abs(depth - (0.3 + 0.01 + 1.0 / 3.0)) < 1e-6, depth
+    assert abs(ds.mesh1d_node_z.sel(chainage=4.0).item() - 0.24) < 1e-6
+    assert ds.water_depth.attrs["standard_name"] == "sea_floor_depth_below_sea_surface"
+print("ok")
+)";
+  const CommandResult python =
+      run_command("/usr/bin/python3 '" + script.string() + "' '" + path.string() + "' 2>&1");
+  EXPECT_EQ(python.exit_status, 0) << python.output;
+  EXPECT_EQ(python.output, "ok\n");
+}
+
+}  // namespace
