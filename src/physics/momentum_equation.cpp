@@ -6,63 +6,64 @@
 
 namespace swesph {
 
-void compute_accelerations(ParticleSet& p, const NeighbourCloud& c, const Kernel& kernel,
-                           const CrossSection& section, const MomentumTerms& terms) {
+namespace {
+
+template <class K>
+void accelerations(K kernel, ParticleSet& p, const NeighbourCloud& c, const CrossSection& section,
+                   const MomentumTerms& terms) {
   const double g = terms.gravity_m_per_s2;
   const std::size_t n = c.size();
-  // Per cloud entry: P/(Omega A^2) and the depth and wave speed the viscosity needs.
-  std::vector<double> pressure_factor(n), wave_speed(n);
+  // Per cloud entry: P/(Omega A^2), 1/l, the surface, and the wave speed the viscosity needs.
+  std::vector<double> pressure_factor(n), wave_speed(n), inv_l(n), surface(n), spacing(n);
   for (std::size_t j = 0; j < n; ++j) {
     const double area = c.wetted_area[j];
     const double depth = section.depth_m(area, c.position_m[j]);
     pressure_factor[j] = g * section.hydrostatic_thrust_m3(depth, c.position_m[j]) /
                          (c.grad_h_omega[j] * area * area);
     wave_speed[j] = std::sqrt(g * depth);
+    inv_l[j] = 1.0 / c.smoothing_length_m[j];
+    surface[j] = depth + c.bed_elevation_m[j];
+    spacing[j] = c.volume[j] / area;  // V_j / A_j, the particle's length (m)
   }
   const auto ranges = interaction_ranges(c.position_m, c.smoothing_length_m, c.first_real, c.real_count);
   const bool viscous = terms.viscosity.has_value();
-  const SurfaceGradient form = terms.surface_gradient;
   const double alpha = viscous ? terms.viscosity->alpha : 0.0;
   const double beta = viscous ? terms.viscosity->beta : 0.0;
+  const SurfaceGradient form = terms.surface_gradient;
 
   for (std::size_t k = 0; k < c.real_count; ++k) {
     const std::size_t i = c.first_real + k;
     const double xi = c.position_m[i], li = c.smoothing_length_m[i], ui = c.velocity_m_per_s[i];
     const double zi = c.bed_elevation_m[i];
-    const double width_i = section.top_width_m(section.depth_m(c.wetted_area[i], xi), xi);
-    const double eta_i = section.depth_m(c.wetted_area[i], xi) + zi;
-    double pressure = 0.0, bed_sum = 0.0, bed_norm = 0.0, viscosity = 0.0;
+    const double width_i = section.top_width_m(surface[i] - zi, xi);
+    double pressure = 0.0, slope_sum = 0.0, slope_norm = 0.0, viscosity = 0.0;
     for (std::size_t j = ranges[k].begin; j < ranges[k].end; ++j) {
       if (j == i) continue;
       const double r = xi - c.position_m[j];
-      const double lj = c.smoothing_length_m[j];
-      const double grad_i = kernel.gradient(r, li);  // zero outside the support
-      const double grad_j = kernel.gradient(r, lj);
+      const double grad_i = kernel.gradient(r, inv_l[i]);  // zero outside the support
+      const double grad_j = kernel.gradient(r, inv_l[j]);
       if (grad_i == 0.0 && grad_j == 0.0) continue;
       const double vj = c.volume[j];
-      const double spacing_j = vj / c.wetted_area[j];  // V_j / A_j, the particle's length (m)
-      const double dz = c.bed_elevation_m[j] - zi;
       switch (form) {
         case SurfaceGradient::SurfaceDatum: {
-          const double mass = vj + spacing_j * width_i * dz;
+          const double mass = vj + spacing[j] * width_i * (c.bed_elevation_m[j] - zi);
           pressure += mass * (pressure_factor[i] * grad_i + pressure_factor[j] * grad_j);
           break;
         }
         case SurfaceGradient::BedGradient:
           pressure += vj * (pressure_factor[i] * grad_i + pressure_factor[j] * grad_j);
-          bed_sum += spacing_j * dz * grad_i;
+          slope_sum += spacing[j] * (c.bed_elevation_m[j] - zi) * grad_i;
+          slope_norm += spacing[j] * (c.position_m[j] - xi) * grad_i;
           break;
-        case SurfaceGradient::Difference: {
-          const double eta_j = section.depth_m(c.wetted_area[j], c.position_m[j]) + c.bed_elevation_m[j];
-          bed_sum += spacing_j * (eta_j - eta_i) * grad_i;
+        case SurfaceGradient::Difference:
+          slope_sum += spacing[j] * (surface[j] - surface[i]) * grad_i;
+          slope_norm += spacing[j] * (c.position_m[j] - xi) * grad_i;
           break;
-        }
       }
-      bed_norm += spacing_j * (c.position_m[j] - xi) * grad_i;
       if (viscous) {
         const double u_ij = ui - c.velocity_m_per_s[j];
         if (u_ij * r < 0.0) {
-          const double l_mean = 0.5 * (li + lj);
+          const double l_mean = 0.5 * (li + c.smoothing_length_m[j]);
           const double mu = l_mean * u_ij * r / (r * r + 0.01 * l_mean * l_mean);
           const double c_mean = 0.5 * (wave_speed[i] + wave_speed[j]);
           const double area_mean = 0.5 * (c.wetted_area[i] + c.wetted_area[j]);
@@ -71,9 +72,17 @@ void compute_accelerations(ParticleSet& p, const NeighbourCloud& c, const Kernel
         }
       }
     }
-    const double bed_slope = bed_norm != 0.0 ? bed_sum / bed_norm : 0.0;
-    p.acceleration_m_per_s2[static_cast<Eigen::Index>(k)] = -pressure - g * bed_slope - viscosity;
+    // bed_gradient: slope of z; difference: slope of eta; surface_datum: none (in the pressure sum).
+    const double slope = slope_norm != 0.0 ? slope_sum / slope_norm : 0.0;
+    p.acceleration_m_per_s2[static_cast<Eigen::Index>(k)] = -pressure - g * slope - viscosity;
   }
+}
+
+}  // namespace
+
+void compute_accelerations(ParticleSet& p, const NeighbourCloud& c, const Kernel& kernel,
+                           const CrossSection& section, const MomentumTerms& terms) {
+  with_kernel(kernel.type(), [&](auto k) { accelerations(k, p, c, section, terms); });
 }
 
 }  // namespace swesph

@@ -9,42 +9,41 @@ namespace swesph {
 
 namespace {
 
-// One pass of per-particle Newton solves with the neighbours' masses m_ij held fixed.
-// Returns the largest relative change of any particle's area.
-double summation_pass(ParticleSet& p, const NeighbourCloud& cloud, const Kernel& kernel, const CrossSection& section,
-                      const Eigen::ArrayXd& reference_length, const SummationSettings& settings, bool bed_coupled,
-                      SummationStats& stats) {
+// One pass of per-particle Newton solves with the neighbours' masses m_ij held fixed, over the
+// particles flagged in `active`. Flags in `changed` the particles whose area moved by more than the
+// tolerance.
+template <class K>
+void summation_pass(K kernel, ParticleSet& p, const NeighbourCloud& cloud, const CrossSection& section,
+                    const Eigen::ArrayXd& reference_length, const SummationSettings& settings, bool bed_coupled,
+                    const std::vector<char>& active, std::vector<char>& changed, SummationStats& stats) {
   const std::span<const double> x(cloud.position_m);
+  // Quadratic convergence: a Newton step of relative size delta leaves an error ~ delta^2, so a step
+  // below sqrt(tolerance) is accepted without one more evaluation of the sums.
+  const double accept_step = std::sqrt(settings.relative_tolerance);
   IndexRange hint{cloud.first_real, cloud.first_real};
-  double largest_change = 0.0;
   for (std::size_t k = 0; k < p.size(); ++k) {
+    changed[k] = 0;
+    if (!active[k]) continue;
     const auto i = static_cast<Eigen::Index>(k);
     const double xi = p.position_m[i];
     const double constant = p.smoothing_constant[i];
     const double l_cap = settings.max_smoothing_growth * reference_length[i];
     const double previous_area = p.wetted_area[i] > 0.0 ? p.wetted_area[i] : constant / reference_length[i];
-    double area = previous_area;
     const double zi = p.bed_elevation_m[i];
-    const double width = section.top_width_m(p.depth_m[i], xi);
-    double omega = 1.0;
-    double l = constant / area;
-    const auto sums = [&](double length, double& sum, double& sum_dl) {
-      hint = range_within(x, xi, Kernel::support_factor * length, hint);
-      sum = 0.0;
-      sum_dl = 0.0;
+    const double width = bed_coupled ? section.top_width_m(p.depth_m[i], xi) : 0.0;
+    double area = previous_area, omega = 1.0, residual = 0.0;
+    for (int it = 0; it < settings.max_iterations; ++it) {
+      const double l = std::min(constant / area, l_cap);
+      const double inv_l = 1.0 / l;
+      hint = range_within(x, xi, kernel_support_factor * l, hint);
+      double sum = 0.0, sum_dl = 0.0;
       for (std::size_t j = hint.begin; j < hint.end; ++j) {
         const double r = xi - x[j];
         double m = cloud.volume[j];
         if (bed_coupled) m += cloud.volume[j] / cloud.wetted_area[j] * width * (cloud.bed_elevation_m[j] - zi);
-        sum += m * kernel.value(r, length);
-        sum_dl += m * kernel.d_dl(r, length);
+        sum += m * kernel.value(r, inv_l);
+        sum_dl += m * kernel.d_dl(r, inv_l);
       }
-    };
-    double residual = 0.0;
-    for (int it = 0; it < settings.max_iterations; ++it) {
-      l = std::min(constant / area, l_cap);
-      double sum = 0.0, sum_dl = 0.0;
-      sums(l, sum, sum_dl);
       ++stats.newton_iterations;
       if (l >= l_cap) {  // capped: the area is the plain sum at the capped length
         area = sum;
@@ -54,21 +53,19 @@ double summation_pass(ParticleSet& p, const NeighbourCloud& cloud, const Kernel&
         break;
       }
       omega = 1.0 + (l / area) * sum_dl;
-      const double f = area - sum;
-      // Newton step on F(A); keep the area positive if Omega misbehaves far from the root.
-      double next = area - f / (omega > 0.1 ? omega : 1.0);
+      // Newton step on F(A) = A - sum; keep the area positive if Omega misbehaves far from the root.
+      double next = area - (area - sum) / (omega > 0.1 ? omega : 1.0);
       next = std::clamp(next, 0.5 * area, 2.0 * area);
       residual = std::abs(next - area) / area;
       area = next;
-      if (residual < settings.relative_tolerance) break;
+      if (residual < accept_step) break;
     }
-    stats.worst_relative_residual = std::max(stats.worst_relative_residual, residual);
-    largest_change = std::max(largest_change, std::abs(area - previous_area) / previous_area);
+    stats.worst_relative_residual = std::max(stats.worst_relative_residual, residual * residual);
+    changed[k] = std::abs(area - previous_area) > settings.relative_tolerance * previous_area;
     p.wetted_area[i] = area;
     p.smoothing_length_m[i] = std::min(constant / area, l_cap);
     p.grad_h_omega[i] = omega;
   }
-  return largest_change;
 }
 
 }  // namespace
@@ -77,11 +74,28 @@ SummationStats sum_wetted_area(ParticleSet& p, NeighbourCloud& cloud, const Kern
                                const Eigen::ArrayXd& reference_length, const SummationSettings& settings,
                                bool bed_coupled) {
   SummationStats stats;
+  const std::size_t n = p.size();
+  std::vector<char> active(n, 1), changed(n, 0);
   for (int pass = 0; pass < settings.max_iterations; ++pass) {
     ++stats.passes;
-    const double change = summation_pass(p, cloud, kernel, section, reference_length, settings, bed_coupled, stats);
-    if (!bed_coupled || change < settings.relative_tolerance) break;
+    with_kernel(kernel.type(), [&](auto k) {
+      summation_pass(k, p, cloud, section, reference_length, settings, bed_coupled, active, changed, stats);
+    });
+    if (!bed_coupled) break;
+    // Next pass: only the particles that see a changed area (their masses m_ij moved).
     refresh_ghost_fields(cloud, p);
+    std::fill(active.begin(), active.end(), 0);
+    bool any = false;
+    IndexRange hint{cloud.first_real, cloud.first_real};
+    for (std::size_t k = 0; k < n; ++k) {
+      if (!changed[k]) continue;
+      any = true;
+      const double l = p.smoothing_length_m[static_cast<Eigen::Index>(k)];
+      // A neighbour i sees k if |x_i - x_k| < 2 l_i; l_i may exceed l_k, so reach twice as far.
+      hint = range_within(cloud.position_m, cloud.position_m[cloud.first_real + k], 2.0 * kernel_support_factor * l, hint);
+      for (std::size_t j = hint.begin; j < hint.end; ++j) active[cloud.source[j]] = 1;
+    }
+    if (!any) break;
   }
   return stats;
 }

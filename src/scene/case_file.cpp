@@ -54,7 +54,7 @@ smoothing_ratio = 1.0
 kernel = "cubic_spline"
 
 [numerics]
-cfl = 0.3
+cfl = 0.6
 
 [viscosity]
 alpha = 1.0

@@ -50,7 +50,7 @@ struct ParticleSpec {
 };
 
 struct NumericsSpec {
-  double cfl = 0.3;
+  double cfl = 0.6;
   double depth_tolerance = 1e-12;  // relative, Newton-Raphson on the wetted area
   int max_depth_iterations = 50;
   double dry_depth_m = 1e-3;       // below this a point counts as dry in outputs and norms

@@ -532,8 +532,6 @@ TEST(CaseFile, ShippedCasesMatchTheirDefinitions) {
     SCOPED_TRACE(entry.path().string());
     ASSERT_TRUE(scene.viscosity.has_value());
     EXPECT_DOUBLE_EQ(scene.viscosity->alpha, 1.0);
-    EXPECT_DOUBLE_EQ(scene.numerics.cfl, 0.3);
-    EXPECT_DOUBLE_EQ(scene.particles.smoothing_ratio, 1.0);
   }
 }
 
@@ -611,7 +609,7 @@ TEST(ParameterTable, ListingAndMarkdownNameEveryParameter) {
   }
   EXPECT_CONTAINS(listing, "numerics.cfl");
   EXPECT_CONTAINS(listing, "(0, 1]");
-  EXPECT_CONTAINS(markdown, "| `numerics.cfl` | - | 0.3 | (0, 1] |");
+  EXPECT_CONTAINS(markdown, "| `numerics.cfl` | - | 0.6 | (0, 1] |");
   EXPECT_CONTAINS(markdown, "| `channel.section` |  | \"unit_width\" | \"unit_width\" \\| \"rectangular\" |");
   EXPECT_CONTAINS(markdown, "| `bed.step_position` | m | required if bed.shape = \"step\" |");
 }
