@@ -1,12 +1,13 @@
 // swesph: the command line. `swesph run [CASE] [-o OUT.nc] [--set key=value ...]` runs a scene (the
 // embedded default, the wet dam break of ratio 0.1, when no case is given); `swesph check CASE`
-// validates a case without running it. Exit codes: 0 success, 2 bad input (case file, option, output
+// validates a case without running it; `swesph bench CASE...` times scenes. Exit codes: 0 success, 2 bad input (case file, option, output
 // path), 3 a simulation that went unstable (its diagnosis printed, the records before it kept).
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <fmt/format.h>
 #include <iostream>
 
+#include "core/scene_bench.hpp"
 #include "core/scene_run.hpp"
 #include "output/netcdf_file.hpp"
 #include "scene/case_file.hpp"
@@ -52,6 +53,14 @@ int main(int argc, char** argv) {
   check->add_option("--set", overrides, "Override a case key, as for run.");
   check->add_flag("--list", list, "List every case key with its unit, default, allowed values and meaning.");
 
+  std::vector<std::string> bench_paths;
+  int runs = 3;
+  CLI::App* bench = app.add_subcommand("bench", "Time whole scenes (median of several runs) and print a Markdown "
+                                                "table of wall time, particle-steps per second and error norms.");
+  bench->add_option("cases", bench_paths, "Case files (TOML).")->required();
+  bench->add_option("--runs", runs, "Runs per case (the median is reported).")->check(CLI::Range(1, 100));
+  bench->add_option("--set", overrides, "Override a key in every case, as for run.");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -72,6 +81,10 @@ int main(int argc, char** argv) {
       const swesph::Scene scene = load(case_path, overrides);
       std::cout << fmt::format("{}: valid (scene '{}', {} particles, {} s)\n", case_path, scene.name,
                                scene.particles.count, scene.duration_s);
+      return 0;
+    }
+    if (*bench) {
+      std::cout << swesph::bench_cases({bench_paths.begin(), bench_paths.end()}, {runs, overrides});
       return 0;
     }
     const swesph::Scene scene = load(case_path, overrides);

@@ -13,11 +13,11 @@ template <class F> void ParticleSet::for_each_column(F&& f) {
 }
 
 void ParticleSet::resize(std::size_t n) {
-  for_each_column([n](Eigen::ArrayXd& c) { c.conservativeResize(static_cast<Eigen::Index>(n)); });
-  // conservativeResize leaves new entries uninitialised; zero them.
-  for_each_column([this, n](Eigen::ArrayXd& c) {
-    (void)this;
-    for (Eigen::Index i = c.size(); i < static_cast<Eigen::Index>(n); ++i) c[i] = 0.0;
+  const auto new_size = static_cast<Eigen::Index>(n);
+  for_each_column([new_size](Eigen::ArrayXd& c) {
+    const Eigen::Index old_size = c.size();
+    c.conservativeResize(new_size);  // leaves new entries uninitialised: zero them
+    if (new_size > old_size) c.tail(new_size - old_size).setZero();
   });
 }
 

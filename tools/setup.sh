@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Set up swesph from a fresh clone and run it:
+#   tools/setup.sh run    install what is missing, configure, build, run the embedded default scene
+#   tools/setup.sh test   the same set-up, then the test suite (what CI runs)
+# Idempotent: packages already installed are skipped, the build is incremental.
+# SWESPH_WERROR=ON turns compiler warnings into errors (CI sets it).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+mode="${1:-}"
+if [[ "$mode" != run && "$mode" != test ]]; then
+  echo "usage: tools/setup.sh run|test" >&2
+  exit 2
+fi
+
+packages=(cmake g++ make libeigen3-dev libboost-dev libnetcdf-dev netcdf-bin libtomlplusplus-dev libcli11-dev
+          libfmt-dev libgtest-dev libbenchmark-dev python3 python3-xarray python3-netcdf4 python3-matplotlib)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  sudo=""
+  [[ "$(id -u)" -ne 0 ]] && sudo="sudo"
+  echo "installing: ${missing[*]}"
+  $sudo apt-get update
+  $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${missing[@]}"
+fi
+
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DSWESPH_WERROR="${SWESPH_WERROR:-OFF}"
+cmake --build build -j"$(nproc)"
+
+if [[ "$mode" == run ]]; then
+  build/src/swesph run -o build/dam_break_wet_0.1.nc --overwrite
+else
+  # Long studies (label verification_full) and benchmarks are run on demand, not here.
+  cd build && ctest --output-on-failure -j"$(nproc)" -LE "verification_full|benchmark"
+fi
