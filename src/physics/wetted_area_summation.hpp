@@ -27,7 +27,10 @@ struct SummationStats {
 struct SummationSettings {
   double relative_tolerance = 1e-12;
   int max_iterations = 50;
-  double max_smoothing_growth = 8.0;  // cap: l <= growth * (C_i / initial area), per particle
+  // Cap: l <= growth * initial l, per particle. Thin fronts need room (a cap of 8 left the dry-bed
+  // front 0.43 m behind at 1 s and its paper L2 at 0.11; 50 gives 0.28 m and 0.008); isolated particles
+  // would otherwise grow l without bound.
+  double max_smoothing_growth = 50.0;
 };
 
 // Updates particles.wetted_area, smoothing_length_m and grad_h_omega from positions and volumes.
