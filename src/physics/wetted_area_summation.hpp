@@ -28,7 +28,7 @@ struct SummationSettings {
   double relative_tolerance = 1e-12;
   int max_iterations = 50;
   // Cap: l <= growth * initial l, per particle. Thin fronts need room (a cap of 8 left the dry-bed
-  // front 0.43 m behind at 1 s and its paper L2 at 0.11; 50 gives 0.28 m and 0.008); isolated particles
+  // front 0.49 m behind at 1 s, paper L2 0.108; 50 gives 0.28 m and 0.008); isolated particles
   // would otherwise grow l without bound.
   double max_smoothing_growth = 50.0;
 };
