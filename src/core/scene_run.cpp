@@ -19,8 +19,8 @@ ParticleView view_of(const ParticleSet& p) {
           span_of(p.velocity_m_per_s), span_of(p.bed_elevation_m)};
 }
 
-RecordReport compare(const Simulation& sim, const SceneReference& ref, std::span<const double> chainage,
-                     const ProfileFields& grid) {
+RecordReport compare(const Simulation& sim, const SceneReference& ref, const SceneReference& alternative,
+                     std::span<const double> chainage, const ProfileFields& grid) {
   RecordReport r;
   r.time_s = sim.time_s();
   if (!ref.solution || r.time_s > ref.valid_until_s) return r;
@@ -29,6 +29,9 @@ RecordReport compare(const Simulation& sim, const SceneReference& ref, std::span
   const ParticleSet& p = sim.particles();
   r.at_particles = compute_error_norms(span_of(p.position_m), span_of(p.depth_m), span_of(p.velocity_m_per_s),
                                        *ref.solution, r.time_s, dry, g);
+  if (alternative.solution)
+    r.alternative_at_particles = compute_error_norms(span_of(p.position_m), span_of(p.depth_m),
+                                                     span_of(p.velocity_m_per_s), *alternative.solution, r.time_s, dry, g);
   std::vector<double> grid_velocity = grid.velocity_m_per_s;  // dry nodes: NaN in the file, 0 in the norm
   for (double& u : grid_velocity)
     if (std::isnan(u)) u = 0.0;
@@ -62,6 +65,11 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   Simulation sim(scene);
   const SceneReference ref = reference_for(scene);
+  // The step's exact solution depends on the closure across the step: energy is the reference, the
+  // momentum closure is reported beside it.
+  SceneReference alternative;
+  if (scene.bed.shape == BedShape::Step && scene.initial.type == InitialStateType::DamBreak)
+    alternative = reference_for(scene, StepClosure::Momentum);
   RunReport report;
   report.scene_name = scene.name;
   report.reference_name = ref.solution ? ref.solution->name() : "";
@@ -87,7 +95,7 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
       if (t > sim.time_s()) sim.advance_to(t);
       const ProfileFields grid = interpolate_profile(chainage, view_of(sim.particles()), scene.numerics.dry_depth_m, bed, width);
       if (writer.records_written() == 0 || t > sim.time_s() - 1e-12) writer.write_record(sim.time_s(), grid);
-      report.records.push_back(compare(sim, ref, chainage, grid));
+      report.records.push_back(compare(sim, ref, alternative, chainage, grid));
     }
   } catch (const InstabilityError& e) {
     report.failure = e.what();
@@ -128,6 +136,9 @@ std::string format_report(const RunReport& r) {
                          where, n.paper_l2_depth, n.paper_l2_velocity, n.rms_depth_m, n.linf_depth_m, n.wet_points);
     };
     s += fmt::format("  t = {:g} s\n", rec.time_s) + line("particles", *rec.at_particles) + line("grid", *rec.on_grid);
+    if (rec.alternative_at_particles)
+      s += fmt::format("    momentum closure (Alcrudo & Benkhaldoun): paper L2 depth {:.4f} at particles\n",
+                       rec.alternative_at_particles->paper_l2_depth);
     if (rec.shock_position_m)
       s += fmt::format("    shock at {:.4f} m, exact {:.4f} m, error {:+.4f} m\n", *rec.shock_position_m,
                        *rec.exact_shock_position_m, *rec.shock_position_m - *rec.exact_shock_position_m);

@@ -15,6 +15,7 @@ namespace swesph {
 struct RecordReport {
   double time_s = 0.0;
   std::optional<ErrorNorms> at_particles, on_grid;  // absent: no reference valid at this time
+  std::optional<ErrorNorms> alternative_at_particles;  // step dam break: against the momentum closure
   std::optional<double> shock_position_m, exact_shock_position_m;
   std::optional<double> front_position_m, exact_front_position_m;
 };
