@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
 
   std::string case_path, output_path;
   std::vector<std::string> overrides;
-  bool overwrite = false, list = false;
+  bool overwrite = false, list = false, markdown = false;
 
   CLI::App* run = app.add_subcommand("run", "Run a scene and write its netCDF profile file; print a summary "
                                             "(particles, steps, wall time, volume balance, error norms).");
@@ -52,6 +52,7 @@ int main(int argc, char** argv) {
   check->add_option("case", case_path, "Case file (TOML).");
   check->add_option("--set", overrides, "Override a case key, as for run.");
   check->add_flag("--list", list, "List every case key with its unit, default, allowed values and meaning.");
+  check->add_flag("--markdown", markdown, "With --list: print the listing as a Markdown table (as in the README).");
 
   std::vector<std::string> bench_paths;
   int runs = 3;
@@ -71,7 +72,7 @@ int main(int argc, char** argv) {
   try {
     if (*check) {
       if (list) {
-        std::cout << swesph::describe_parameters();
+        std::cout << (markdown ? swesph::parameters_markdown() : swesph::describe_parameters());
         return 0;
       }
       if (case_path.empty()) {

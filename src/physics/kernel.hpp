@@ -52,6 +52,13 @@ template <class Shape> struct KernelOf {
     const double q = std::abs(r) * inv_l;
     return -(Shape::value(q) + q * Shape::derivative(q)) * inv_l * inv_l;
   }
+  // W and dW/dl together (the depth iteration needs both): one evaluation of q, f and f'.
+  static void value_and_d_dl(double r, double inv_l, double& value, double& derivative_l) {
+    const double q = std::abs(r) * inv_l;
+    const double f = Shape::value(q);
+    value = f * inv_l;
+    derivative_l = -(f + q * Shape::derivative(q)) * inv_l * inv_l;
+  }
 };
 
 // Calls f(KernelOf<Shape>{}) for the scene's kernel type.

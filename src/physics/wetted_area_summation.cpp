@@ -41,8 +41,10 @@ void summation_pass(K kernel, ParticleSet& p, const NeighbourCloud& cloud, const
         const double r = xi - x[j];
         double m = cloud.volume[j];
         if (bed_coupled) m += cloud.volume[j] / cloud.wetted_area[j] * width * (cloud.bed_elevation_m[j] - zi);
-        sum += m * kernel.value(r, inv_l);
-        sum_dl += m * kernel.d_dl(r, inv_l);
+        double w, w_dl;
+        kernel.value_and_d_dl(r, inv_l, w, w_dl);
+        sum += m * w;
+        sum_dl += m * w_dl;
       }
       ++stats.newton_iterations;
       if (l >= l_cap) {  // capped: the area is the plain sum at the capped length
