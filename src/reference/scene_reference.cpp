@@ -26,7 +26,8 @@ SceneReference reference_for(const Scene& scene, StepClosure closure) {
                                                 [bed](double x) { return bed.elevation_m(x); });
     return ref;
   }
-  if (scene.channel.section != SectionType::UnitWidth && scene.channel.section != SectionType::Rectangular) return ref;
+  // The dam-break solutions are frictionless; with Manning friction the scene has no exact solution.
+  if (scene.friction && scene.friction->manning_n > 0.0) return ref;
   if (scene.bed.shape == BedShape::Flat) {
     if (init.downstream_depth_m == 0.0) {
       auto ritter = std::make_unique<RitterDamBreak>(init.upstream_depth_m, init.dam_position_m, g);
