@@ -125,8 +125,12 @@ std::string format_report(const RunReport& r) {
                    r.initial_volume, r.final_volume, r.outflow_volume, r.relative_volume_imbalance);
   s += fmt::format("depth iterations: {:.2f} per particle-step; max |u| {:.3e} m/s\n",
                    r.newton_iterations_per_particle_step, r.max_speed_m_per_s);
-  if (!r.reference_name.empty()) s += fmt::format("reference: {}\n", r.reference_name);
+  if (r.reference_name.empty())
+    s += fmt::format("no analytic solution for this scene; {} records written\n", r.records.size());
+  else
+    s += fmt::format("reference: {}\n", r.reference_name);
   for (const RecordReport& rec : r.records) {
+    if (r.reference_name.empty()) break;
     if (!rec.at_particles) {
       s += fmt::format("  t = {:g} s: no reference valid\n", rec.time_s);
       continue;
