@@ -49,7 +49,7 @@ std::string bench_cases(const std::vector<std::filesystem::path>& cases, const B
       if (r.front_position_m)
         positions += fmt::format("{}{:+.3f}", positions.empty() ? "" : "; ", *r.front_position_m - *r.exact_front_position_m);
     }
-    if (last.reference_name.find("lake") != std::string::npos || last.reference_name.find("still") != std::string::npos)
+    if (last.still_water)
       norms = fmt::format("surface change {:.1e} m, max |u| {:.1e} m/s", last.max_surface_change_m, last.max_speed_m_per_s);
     const double particle_steps = static_cast<double>(last.steps) * static_cast<double>(last.initial_particles);
     table += fmt::format("| {} | {} | {} | {:.3f} | {:.3g} | {} | {} | {:.1e} |\n", scene.name, last.initial_particles,

@@ -112,6 +112,7 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
     report.newton_iterations_per_particle_step = static_cast<double>(sim.stats().newton_iterations) /
                                                  (static_cast<double>(report.steps) * static_cast<double>(report.initial_particles));
   report.max_speed_m_per_s = p.velocity_m_per_s.abs().maxCoeff();
+  report.still_water = scene.initial.type == InitialStateType::LakeAtRest;
   if (p.size() == static_cast<std::size_t>(initial_surface.size()))
     report.max_surface_change_m = (p.depth_m + p.bed_elevation_m - initial_surface).abs().maxCoeff();
   report.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -150,7 +151,7 @@ std::string format_report(const RunReport& r) {
       s += fmt::format("    front at {:.4f} m, exact {:.4f} m, error {:+.4f} m\n", *rec.front_position_m,
                        *rec.exact_front_position_m, *rec.front_position_m - *rec.exact_front_position_m);
   }
-  if (r.max_surface_change_m > 0.0 || r.reference_name.find("still") != std::string::npos)
+  if (r.still_water)
     s += fmt::format("max |surface - initial surface| {:.3e} m\n", r.max_surface_change_m);
   s += fmt::format("output: {}\n", r.output.string());
   if (r.failure) s += "FAILED: " + *r.failure + "\n";

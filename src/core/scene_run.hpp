@@ -27,7 +27,8 @@ struct RunReport {
   double wall_time_s = 0.0;
   double initial_volume = 0.0, final_volume = 0.0, outflow_volume = 0.0, relative_volume_imbalance = 0.0;
   double newton_iterations_per_particle_step = 0.0;
-  double max_surface_change_m = 0.0, max_speed_m_per_s = 0.0;  // over the final particles (still water)
+  bool still_water = false;  // a lake at rest: max_surface_change_m is its error
+  double max_surface_change_m = 0.0, max_speed_m_per_s = 0.0;  // over the final particles
   std::vector<RecordReport> records;
   std::filesystem::path output;
   std::optional<std::string> failure;  // an instability diagnosis; the records before it were written
