@@ -35,7 +35,9 @@ void Simulation::compute_rates() {
   WallSet walls{scene_.channel.left == BoundaryType::Wall, scene_.channel.right == BoundaryType::Wall,
                 scene_.channel.length_m};
   NeighbourCloud cloud = build_neighbour_cloud(particles_, walls);
-  const bool bed_coupled = scene_.numerics.surface_gradient == SurfaceGradient::SurfaceDatum &&
+  // The surface-datum and difference forms need the depth of a flat surface to be exact: the
+  // bed-coupled summation (wetted_area_summation.hpp). The bed-gradient form is the textbook plain sum.
+  const bool bed_coupled = scene_.numerics.surface_gradient != SurfaceGradient::BedGradient &&
                            scene_.bed.shape != BedShape::Flat;
   if (bed_coupled) refresh_ghost_fields(cloud, particles_);  // the previous areas start the iteration
   const SummationStats s = sum_wetted_area(particles_, cloud, kernel_, *section_,
@@ -50,14 +52,25 @@ void Simulation::compute_rates() {
                         MomentumTerms{scene_.gravity_m_per_s2, scene_.viscosity, scene_.numerics.surface_gradient});
 }
 
-double Simulation::stable_time_step_s() const {
+Eigen::Index Simulation::time_step_limiting_particle() const {
   double dt = std::numeric_limits<double>::infinity();
+  Eigen::Index limiting = 0;
   const double g = scene_.gravity_m_per_s2;
   for (Eigen::Index i = 0; i < particles_.depth_m.size(); ++i) {
     const double speed = std::sqrt(g * particles_.depth_m[i]) + std::abs(particles_.velocity_m_per_s[i]);
-    dt = std::min(dt, particles_.smoothing_length_m[i] / speed);
+    const double local = particles_.smoothing_length_m[i] / speed;
+    if (local < dt) {
+      dt = local;
+      limiting = i;
+    }
   }
-  return scene_.numerics.cfl * dt;
+  return limiting;
+}
+
+double Simulation::stable_time_step_s() const {
+  const Eigen::Index i = time_step_limiting_particle();
+  const double speed = std::sqrt(scene_.gravity_m_per_s2 * particles_.depth_m[i]) + std::abs(particles_.velocity_m_per_s[i]);
+  return scene_.numerics.cfl * particles_.smoothing_length_m[i] / speed;
 }
 
 void Simulation::step(double dt) {
@@ -118,8 +131,15 @@ void Simulation::advance_to(double end_time_s, const std::function<void(const Si
   const double tiny = 1e-12 * std::max(1.0, end_time_s);
   while (time_s_ < end_time_s - tiny) {
     double dt = stable_time_step_s();
-    if (!(dt > 1e-12 * scene_.duration_s))
-      throw InstabilityError(fmt::format("unstable at t = {:.6g} s: the time step fell to {:.3g} s", time_s_, dt));
+    if (!(dt > 1e-12 * scene_.duration_s)) {
+      const Eigen::Index i = time_step_limiting_particle();
+      const ParticleSet& p = particles_;
+      throw InstabilityError(fmt::format(
+          "unstable at t = {:.6g} s, step {}: the time step fell to {:.3g} s, set by particle {} at x = {:.6g} m "
+          "(smoothing length {:.3g} m, depth {:.3g} m, velocity {:.3g} m/s); try a smaller numerics.cfl or more "
+          "artificial viscosity",
+          time_s_, stats_.steps, dt, i, p.position_m[i], p.smoothing_length_m[i], p.depth_m[i], p.velocity_m_per_s[i]));
+    }
     // Land on end_time_s exactly; avoid a sliver of a step just before it.
     if (time_s_ + dt > end_time_s - tiny) dt = end_time_s - time_s_;
     else if (time_s_ + 1.5 * dt > end_time_s) dt = 0.5 * (end_time_s - time_s_);

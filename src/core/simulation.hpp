@@ -60,6 +60,7 @@ class Simulation {
   const VolumeLedger& ledger() const { return ledger_; }
   const RunStats& stats() const { return stats_; }
   double stable_time_step_s() const;
+  Eigen::Index time_step_limiting_particle() const;  // the particle with the smallest l/(c + |u|)
 
  private:
   void step(double dt);

@@ -11,8 +11,9 @@
 //   bed_gradient: plain masses V_j plus a first-order-corrected bed slope from the particles' own bed
 //       a_i^z = -g sum_j (V_j/A_j)(z_j - z_i) W'_ij / sum_j (V_j/A_j)(x_j - x_i) W'_ij
 //     conservative over flat beds, not well-balanced (kept to measure the trade-off).
-//   difference: a_i = -g sum_j (V_j/A_j)(eta_j - eta_i) W'_ij / sum_j (V_j/A_j)(x_j - x_i) W'_ij,
-//     exactly well-balanced but not momentum-conserving: shocks travel at the wrong speed.
+//   difference: a_i = -g sum_j (V_j/A_j)(eta_j - eta_i) W'_ij / sum_j (V_j/A_j)(x_j - x_i) W'_ij with the
+//     bed-coupled summation, exactly well-balanced but not momentum-conserving: shocks travel at the
+//     wrong speed.
 // Monaghan artificial viscosity, approaching pairs only (u_ij x_ij < 0):
 //   a_i^v = -sum_j V_j Pi_ij Wbar'_ij,  Pi_ij = (-alpha cbar mu_ij + beta mu_ij^2)/Abar,
 //   mu_ij = lbar u_ij x_ij/(x_ij^2 + 0.01 lbar^2), c = sqrt(g d).

@@ -1,0 +1,239 @@
+// The rates of a particle state (depth summation and accelerations), without time stepping: a Simulation computes
+// them in its constructor (and on compute_rates()), and the tests read particles().depth_m and acceleration_m_per_s2.
+// Claims: still water is exactly at rest over a step and a bump with the default surface-datum form (and not with the
+// bed-gradient form; the difference form is documented as balanced but is not, see DifferenceFormIsBalancedOverStep);
+// a uniform current over a flat bed feels no force; the pressure force conserves momentum and the wall ghosts supply
+// exactly the hydrostatic thrust; the summation reproduces the depth on a uniform lattice, its Newton solve converges
+// in a few iterations and its Jacobi passes leave a converged state.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/simulation.hpp"
+#include "physics/ghost_walls.hpp"
+#include "physics/wetted_area_summation.hpp"
+
+namespace swesph {
+namespace {
+
+// A still lake up to surface_m on a channel of length_m, count uniformly spaced particles, walls at both ends.
+Scene lake(double length_m, double surface_m, int count) {
+  Scene s;
+  s.name = "rates_lake";
+  s.duration_s = 1.0;
+  s.channel.length_m = length_m;
+  s.initial.type = InitialStateType::LakeAtRest;
+  s.initial.surface_elevation_m = surface_m;
+  s.particles.count = count;
+  s.particles.spacing = ParticleSpacing::Uniform;
+  return s;
+}
+
+// The step scene of the lake-at-rest case: 20 m, 1 m step at 10 m, surface 4 m, 400 uniform particles.
+Scene lake_over_step(SurfaceGradient form) {
+  Scene s = lake(20.0, 4.0, 400);
+  s.bed.shape = BedShape::Step;
+  s.bed.step_position_m = 10.0;
+  s.bed.step_height_m = 1.0;
+  s.numerics.surface_gradient = form;
+  return s;
+}
+
+// A dam break: upstream_m deep for x < dam_m, downstream_m beyond, equal-volume particles (the default).
+Scene dam_break(double length_m, double dam_m, double upstream_m, double downstream_m, int count) {
+  Scene s;
+  s.name = "rates_dam_break";
+  s.duration_s = 1.0;
+  s.channel.length_m = length_m;
+  s.initial.type = InitialStateType::DamBreak;
+  s.initial.dam_position_m = dam_m;
+  s.initial.upstream_depth_m = upstream_m;
+  s.initial.downstream_depth_m = downstream_m;
+  s.particles.count = count;
+  return s;
+}
+
+double max_abs_acceleration(const Simulation& sim) { return sim.particles().acceleration_m_per_s2.abs().maxCoeff(); }
+
+double max_surface_error(const Simulation& sim, double surface_m) {
+  const ParticleSet& p = sim.particles();
+  return (p.depth_m + p.bed_elevation_m - surface_m).abs().maxCoeff();
+}
+
+// With the default surface-datum form, still water over a step must stay exactly still (the masses m_ij = dx (eta -
+// z_i) are the same for every neighbour on a uniform lattice, so the pressure sum cancels by symmetry) and the
+// summed surface must be exactly flat: max |a| < 1e-10 m/s^2, max |d + z - 4| < 1e-12 m.
+TEST(LakeAtRest, ZeroAccelerationOverStep) {
+  const Simulation sim(lake_over_step(SurfaceGradient::SurfaceDatum));
+  ASSERT_EQ(sim.particles().size(), 400u);
+  EXPECT_LT(max_surface_error(sim, 4.0), 1e-12);
+  EXPECT_LT(max_abs_acceleration(sim), 1e-10);
+}
+
+// Same well-balance over a smooth parabolic bump (10 m, centre 5 m, half width 2 m, height 0.2 m, surface 0.5 m),
+// where every particle sees a different bed.
+TEST(LakeAtRest, ZeroAccelerationOverBump) {
+  Scene s = lake(10.0, 0.5, 400);
+  s.bed.shape = BedShape::ParabolicBump;
+  s.bed.bump_centre_m = 5.0;
+  s.bed.bump_half_width_m = 2.0;
+  s.bed.bump_height_m = 0.2;
+  const Simulation sim(s);
+  EXPECT_LT(max_surface_error(sim, 0.5), 1e-12);
+  EXPECT_LT(max_abs_acceleration(sim), 1e-10);
+}
+
+// The bed-gradient form (plain summation plus a corrected bed slope) smooths the depth, not the surface, across the
+// step, so still water over the step is not at rest: max |a| > 1e-3 m/s^2. This is why surface_datum is the default.
+TEST(LakeAtRest, BedGradientFormIsNotBalancedOverStep) {
+  const Simulation sim(lake_over_step(SurfaceGradient::BedGradient));
+  const double worst = max_abs_acceleration(sim);
+  EXPECT_GT(worst, 1e-3) << "bed_gradient max |a| = " << worst << " m/s^2";
+}
+
+// momentum_equation.hpp documents the difference form as "exactly well-balanced". Its surface-difference formula is,
+// for a flat computed surface; but Simulation::compute_rates() uses the bed-coupled (surface-datum) summation only for
+// the surface_datum form, so with `difference` the depth is a plain summation, smoothed across the step (measured
+// max |d + z - 4| = 0.18 m), and still water over the step is not at rest (measured max |a| = 18.9 m/s^2).
+// This test states the documented claim and currently FAILS: see the report (src bug, not fixed here).
+TEST(LakeAtRest, DifferenceFormIsBalancedOverStep) {
+  const Simulation sim(lake_over_step(SurfaceGradient::Difference));
+  EXPECT_LT(max_surface_error(sim, 4.0), 1e-12);
+  EXPECT_LT(max_abs_acceleration(sim), 1e-10);
+}
+
+// A uniform current over a flat bed is a Galilean-shifted lake at rest: with artificial viscosity on (which depends on
+// velocity differences only), every particle away from the walls has zero acceleration to 1e-10 m/s^2. (At the right
+// wall the flow runs into the wall, so the viscosity rightly acts there; the left ghosts recede.)
+TEST(UniformFlow, ZeroAccelerationOnFlatBed) {
+  Scene s = lake(20.0, 1.0, 400);
+  s.viscosity = ViscositySpec{1.0, 2.0};
+  Simulation sim(s);
+  sim.particles().velocity_m_per_s.setConstant(1.0);
+  sim.compute_rates();
+  const ParticleSet& p = sim.particles();
+  const double margin = 4.0 * p.smoothing_length_m.maxCoeff();
+  double worst = 0.0;
+  int interior = 0;
+  for (Eigen::Index i = 0; i < p.position_m.size(); ++i) {
+    if (p.position_m[i] < margin || p.position_m[i] > s.channel.length_m - margin) continue;
+    worst = std::max(worst, std::abs(p.acceleration_m_per_s2[i]));
+    ++interior;
+  }
+  EXPECT_GT(interior, 300);
+  EXPECT_LT(worst, 1e-10);
+  // The left wall recedes from the flow (ghost velocities -1 m/s move away): no viscous force there either.
+  for (Eigen::Index i = 0; i < p.position_m.size() && p.position_m[i] < margin; ++i)
+    EXPECT_LT(std::abs(p.acceleration_m_per_s2[i]), 1e-10) << "particle " << i << " at x = " << p.position_m[i];
+}
+
+// Over a flat bed the pressure force between two particles is equal and opposite (m_ij = V_j, symmetric pair term),
+// so sum_i V_i a_i over all particles is zero to round-off: 1e-10 relative to sum_i V_i |a_i|. Ghosts must not take
+// part, since a wall's thrust is an external force (with walls the sum is the net wall thrust g (h1^2 - h2^2)/2 != 0),
+// so the 200 m channel has free outfalls at both ends: no ghosts at all. A 1 m / 0.1 m dam break with equal-volume
+// particles, so neighbouring smoothing lengths and Omega differ (the grad-h pair terms are not trivially equal).
+TEST(Momentum, PressureSumConservesMomentumOnFlatBed) {
+  for (KernelType kernel : {KernelType::CubicSpline, KernelType::WendlandC2}) {
+    SCOPED_TRACE(kernel == KernelType::CubicSpline ? "cubic_spline" : "wendland_c2");
+    Scene s = dam_break(200.0, 100.0, 1.0, 0.1, 2000);
+    s.channel.left = BoundaryType::FreeOutfall;
+    s.channel.right = BoundaryType::FreeOutfall;
+    s.particles.kernel = kernel;
+    const Simulation sim(s);
+    const ParticleSet& p = sim.particles();
+    const double net = (p.volume * p.acceleration_m_per_s2).sum();
+    const double gross = (p.volume * p.acceleration_m_per_s2.abs()).sum();
+    ASSERT_GT(gross, 0.0);
+    EXPECT_LT(std::abs(net), 1e-10 * gross) << "sum V a = " << net << ", sum V |a| = " << gross;
+    // The smoothing lengths really do vary (equal volumes: spacing ~ 1/depth), so the test is not a uniform lattice.
+    EXPECT_GT(p.smoothing_length_m.maxCoeff() / p.smoothing_length_m.minCoeff(), 5.0);
+  }
+}
+
+// With walls, the ghosts are an external force on the fluid, and on a still, uniform lattice near each wall it must be
+// exactly the hydrostatic thrust: sum_i V_i a_i = g (h1^2 - h2^2) / 2 (unit width) for the same dam break, 1e-10
+// relative (cubic spline at l = dx, where the summed depths are exact; measured 4e-13).
+TEST(Momentum, WallGhostsSupplyTheHydrostaticThrust) {
+  for (double downstream : {0.1, 0.5, 0.0}) {
+    SCOPED_TRACE(::testing::Message() << "downstream depth " << downstream << " m");
+    const Simulation sim(dam_break(200.0, 100.0, 1.0, downstream, 2000));
+    const ParticleSet& p = sim.particles();
+    const double net = (p.volume * p.acceleration_m_per_s2).sum();
+    const double thrust = 0.5 * 9.81 * (1.0 - downstream * downstream);
+    EXPECT_NEAR(net, thrust, 1e-10 * thrust);
+  }
+}
+
+// On a uniform lattice of a flat lake 2 m deep (cubic spline, l = dx) the summation must give back the depth and a
+// grad-h factor of exactly 1, to 1e-12: the lattice sum of dx W is 1 and its l-derivative is 0. Ghosts continue the
+// lattice at the walls, so the claim holds up to the walls, not only in the interior.
+TEST(WettedArea, SummationReproducesDepthOnUniformLattice) {
+  const Simulation sim(lake(20.0, 2.0, 400));
+  const ParticleSet& p = sim.particles();
+  ASSERT_EQ(p.size(), 400u);
+  EXPECT_LT((p.depth_m - 2.0).abs().maxCoeff(), 1e-12);
+  EXPECT_LT((p.grad_h_omega - 1.0).abs().maxCoeff(), 1e-12);
+  EXPECT_LT((p.wetted_area - 2.0).abs().maxCoeff(), 1e-12);  // unit width: A = d
+}
+
+// Newton on F(A) = A - sum m W(C/A) starting from the target depth must converge quadratically: fewer than 10
+// iterations per particle on average for a dam break (wet bed 1 m / 0.1 m, and a dry bed with its front).
+TEST(WettedArea, NewtonConvergesInFewIterations) {
+  for (double downstream : {0.1, 0.0}) {
+    SCOPED_TRACE(::testing::Message() << "downstream depth " << downstream << " m");
+    const Simulation sim(dam_break(10.0, 5.0, 1.0, downstream, 1000));
+    const double per_particle =
+        static_cast<double>(sim.stats().newton_iterations) / static_cast<double>(sim.particles().size());
+    EXPECT_LT(per_particle, 10.0);
+    EXPECT_GE(per_particle, 1.0);
+  }
+  // Mid-run the starting iterate is the previous step's area, no longer the exact initial depth: still few iterations
+  // per particle per summation (one summation in the constructor and one per step).
+  Simulation sim(dam_break(10.0, 5.0, 1.0, 0.1, 1000));
+  sim.advance_to(0.5);
+  const double summations = static_cast<double>(sim.stats().steps + 1);
+  ASSERT_GT(sim.stats().steps, 10);
+  EXPECT_LT(static_cast<double>(sim.stats().newton_iterations) / (summations * 1000.0), 10.0);
+}
+
+// The bed-coupled summation repeats its passes "until no area changes by more than the tolerance". So summing once
+// more, from scratch with every particle active, on the state a Simulation left must change no area by more than a
+// few tolerances (1e-10 relative; measured 4e-16 at t = 0, 6e-14 at 0.2 s): a dam break over a 1 m step, 4 m deep
+// upstream and 0.2 m on the step, equal volumes, so smoothing lengths differ by 20x across the contact (the next
+// pass re-activates only particles within 4 l_k of a changed particle k, which a 20x longer neighbour can exceed).
+TEST(WettedArea, BedCoupledSummationIsConverged) {
+  Scene s = dam_break(20.0, 10.0, 4.0, 0.2, 1000);
+  s.bed.shape = BedShape::Step;
+  s.bed.step_position_m = 10.0;
+  s.bed.step_height_m = 1.0;
+  s.viscosity = ViscositySpec{1.0, 0.0};
+  Simulation sim(s);
+  for (double t : {0.0, 0.2}) {
+    SCOPED_TRACE(::testing::Message() << "t = " << t << " s");
+    if (t > 0.0) sim.advance_to(t);
+    ParticleSet p = sim.particles();
+    NeighbourCloud cloud = build_neighbour_cloud(p, WallSet{true, true, s.channel.length_m});
+    refresh_ghost_fields(cloud, p);
+    SummationSettings settings;
+    settings.relative_tolerance = s.numerics.depth_tolerance;
+    settings.max_iterations = s.numerics.max_depth_iterations;
+    sum_wetted_area(p, cloud, Kernel(s.particles.kernel), sim.section(), p.column("reference_length_m"), settings,
+                    true);
+    double worst = 0.0;
+    Eigen::Index where = 0;
+    for (Eigen::Index i = 0; i < p.wetted_area.size(); ++i) {
+      const double change = std::abs(p.wetted_area[i] - sim.particles().wetted_area[i]) / sim.particles().wetted_area[i];
+      if (change > worst) {
+        worst = change;
+        where = i;
+      }
+    }
+    EXPECT_LT(worst, 1e-10) << "particle " << where << " at x = " << p.position_m[where] << " m, l = "
+                            << p.smoothing_length_m[where] << " m";
+  }
+}
+
+}  // namespace
+}  // namespace swesph
