@@ -8,6 +8,14 @@ foreach(layer unit verification convergence regression extreme)
     target_compile_definitions(swesph_${layer}_tests PRIVATE SWESPH_BINARY="$<TARGET_FILE:swesph>"
       SWESPH_CASES_DIR="${PROJECT_SOURCE_DIR}/cases" SWESPH_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
     add_dependencies(swesph_${layer}_tests swesph)
-    gtest_discover_tests(swesph_${layer}_tests PROPERTIES LABELS ${layer} DISCOVERY_TIMEOUT 60)
+    if(layer STREQUAL "verification")
+      # Tests named FullCount.* run at the paper's particle counts: label verification_full (CI skips it).
+      gtest_discover_tests(swesph_${layer}_tests TEST_FILTER "-FullCount.*"
+        PROPERTIES LABELS ${layer} DISCOVERY_TIMEOUT 60)
+      gtest_discover_tests(swesph_${layer}_tests TEST_FILTER "FullCount.*"
+        PROPERTIES LABELS verification_full DISCOVERY_TIMEOUT 60)
+    else()
+      gtest_discover_tests(swesph_${layer}_tests PROPERTIES LABELS ${layer} DISCOVERY_TIMEOUT 60)
+    endif()
   endif()
 endforeach()

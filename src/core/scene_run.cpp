@@ -14,9 +14,22 @@ namespace {
 
 std::span<const double> span_of(const Eigen::ArrayXd& a) { return {a.data(), static_cast<std::size_t>(a.size())}; }
 
-ParticleView view_of(const ParticleSet& p) {
-  return {span_of(p.position_m), span_of(p.volume), span_of(p.depth_m), span_of(p.smoothing_length_m),
-          span_of(p.velocity_m_per_s), span_of(p.bed_elevation_m)};
+// The particles and their ghosts, so that sums near either end see water beyond it.
+struct CloudColumns {
+  NeighbourCloud cloud;
+  std::vector<double> depth_m;
+  ParticleView view() const {
+    return {cloud.position_m, cloud.volume, depth_m, cloud.smoothing_length_m, cloud.velocity_m_per_s,
+            cloud.bed_elevation_m};
+  }
+};
+
+CloudColumns cloud_of(const Simulation& sim) {
+  CloudColumns c{sim.output_cloud(), {}};
+  c.depth_m.resize(c.cloud.size());
+  for (std::size_t k = 0; k < c.cloud.size(); ++k)
+    c.depth_m[k] = sim.section().depth_m(c.cloud.wetted_area[k], c.cloud.position_m[k]);
+  return c;
 }
 
 RecordReport compare(const Simulation& sim, const SceneReference& ref, const SceneReference& alternative,
@@ -93,7 +106,8 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
   try {
     for (double t : times) {
       if (t > sim.time_s()) sim.advance_to(t);
-      const ProfileFields grid = interpolate_profile(chainage, view_of(sim.particles()), scene.numerics.dry_depth_m, bed, width);
+      const CloudColumns cloud = cloud_of(sim);
+      const ProfileFields grid = interpolate_profile(chainage, cloud.view(), scene.numerics.dry_depth_m, bed, width);
       if (writer.records_written() == 0 || t > sim.time_s() - 1e-12) writer.write_record(sim.time_s(), grid);
       report.records.push_back(compare(sim, ref, alternative, chainage, grid));
     }

@@ -14,6 +14,7 @@
 #include "core/particle_set.hpp"
 #include "physics/bathymetry.hpp"
 #include "physics/cross_section.hpp"
+#include "physics/ghost_walls.hpp"
 #include "physics/kernel.hpp"
 #include "physics/manning_friction.hpp"
 #include "physics/wetted_area_summation.hpp"
@@ -60,9 +61,12 @@ class Simulation {
   const VolumeLedger& ledger() const { return ledger_; }
   const RunStats& stats() const { return stats_; }
   double stable_time_step_s() const;
+  // The particles with ghosts at both ends (sorted) for output: walls mirrored, open ends extended.
+  NeighbourCloud output_cloud() const;
   Eigen::Index time_step_limiting_particle() const;  // the particle with the smallest l/(c + |u|)
 
  private:
+  WallSet walls(EndGhosts open_end) const;
   void step(double dt);
   void remove_outflow();
   void check_state() const;

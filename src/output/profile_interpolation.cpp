@@ -1,5 +1,4 @@
-// Shepard-normalised SPH interpolation of particle depth and velocity onto chainage points (see the header for
-// the formulas). Neighbours of a point are found by binary search on the sorted particle positions within the
+// SPH interpolation of particle depth and velocity onto chainage points (see the header for the formulas). Neighbours of a point are found by binary search on the sorted particle positions within the
 // largest support 2 * max_j l_j, then each particle's own support 2 l_j decides whether it contributes.
 #include "output/profile_interpolation.hpp"
 
@@ -87,7 +86,7 @@ ProfileFields interpolate_profile(std::span<const double> chainage_m, const Part
     const auto last = std::upper_bound(first, positions.end(), x + largest_support_m);
 
     double weight_sum = 0.0;           // sum_j (V_j/d_j) W, dimensionless (times width for m^3 volumes)
-    double weighted_depth_sum = 0.0;   // sum_j (V_j/d_j) d_j W, or of the surface d_j + z_j when beds are given
+    double surface_sum = 0.0;          // sum_j (V_j/d_j) (d_j + z_j) W, z_j = 0 when no beds are given
     double weighted_velocity_sum = 0.0;
     for (auto it = first; it != last; ++it) {
       const auto j = static_cast<std::size_t>(it - positions.begin());
@@ -99,13 +98,13 @@ ProfileFields interpolate_profile(std::span<const double> chainage_m, const Part
       const double weight = particles.volume[j] / depth_j * kernel;
       weight_sum += weight;
       const double bed_j = particles.bed_elevation_m.empty() ? 0.0 : particles.bed_elevation_m[j];
-      weighted_depth_sum += weight * (depth_j + bed_j);
+      surface_sum += weight * (depth_j + bed_j);
       weighted_velocity_sum += weight * particles.velocity_m_per_s[j];
     }
     if (!(weight_sum > 0.0)) continue;  // no particle within support: dry
 
     const double bed_here = particles.bed_elevation_m.empty() ? 0.0 : fields.bed_elevation_m[i];
-    const double depth = weighted_depth_sum / weight_sum - bed_here;
+    const double depth = (surface_sum - bed_here * weight_sum) / width_at(x);
     if (depth < dry_depth_m) continue;  // too shallow to report a meaningful velocity: dry
 
     const double velocity = weighted_velocity_sum / weight_sum;

@@ -1,12 +1,15 @@
 // SPH interpolation of particle fields onto fixed chainage points, for the profile output.
 //
-// The plain SPH summation sum_j V_j W(x - x_j, l_j) / B(x) underestimates depth wherever the kernel is truncated
-// (wet/dry fronts, walls), so depth and velocity use the Shepard-normalised interpolant, with the particle's
-// footprint V_j/d_j (m, or m^2 for a channel of width B) as its quadrature weight:
-//     depth(x)    = sum_j (V_j/d_j) d_j W(x - x_j, l_j) / sum_j (V_j/d_j) W(x - x_j, l_j)
+// Depth is the solver's own summation evaluated at the point, measured from the bed there (the surface-datum
+// form of wetted_area_summation.hpp), with the particle's footprint V_j/d_j (m, or m^2 for a channel of width B):
+//     depth(x)    = sum_j (V_j/d_j) (d_j + z_j - z(x)) W(x - x_j, l_j) / B(x)
+// so that it tapers to zero across a wet/dry front as the exact solutions do (a Shepard-normalised depth would
+// carry the last particle's depth a whole support beyond it: on the dry-bed dam break that tripled the RMS
+// error). The sum is truncated where the particles end, so pass the particles WITH their ghosts (mirrored at
+// walls, extended at open ends): the output then sees the water beyond each end. Velocity is Shepard-normalised:
 //     velocity(x) = sum_j (V_j/d_j) u_j W(x - x_j, l_j) / sum_j (V_j/d_j) W(x - x_j, l_j)
-// W is the 1D cubic spline with support 2l. A point with no particle within support, or with interpolated depth
-// below the dry threshold, is dry: depth 0, wet 0, and surface, velocity and discharge NaN (written as _FillValue).
+// W is the 1D cubic spline with support 2l. A point with no particle within support, or with depth below the
+// dry threshold, is dry: depth 0, wet 0, and surface, velocity and discharge NaN (written as _FillValue).
 // Bed elevation is always filled; surface = depth + bed; discharge = depth * width * velocity.
 #pragma once
 #include <functional>

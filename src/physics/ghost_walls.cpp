@@ -31,8 +31,10 @@ std::vector<std::size_t> ghost_sources(const ParticleSet& p, Distance distance_t
 NeighbourCloud build_neighbour_cloud(const ParticleSet& p, const WallSet& walls) {
   const auto x = [&](std::size_t i) { return p.position_m[static_cast<Eigen::Index>(i)]; };
   std::vector<std::size_t> left, right;
-  if (walls.left) left = ghost_sources(p, [&](std::size_t i) { return x(i); });
-  if (walls.right) right = ghost_sources(p, [&](std::size_t i) { return walls.length_m - x(i); });
+  if (walls.left != EndGhosts::None) left = ghost_sources(p, [&](std::size_t i) { return x(i); });
+  if (walls.right != EndGhosts::None) right = ghost_sources(p, [&](std::size_t i) { return walls.length_m - x(i); });
+  const double left_sign = walls.left == EndGhosts::Mirror ? -1.0 : 1.0;
+  const double right_sign = walls.right == EndGhosts::Mirror ? -1.0 : 1.0;
 
   NeighbourCloud c;
   const std::size_t n = p.size();
@@ -43,11 +45,11 @@ NeighbourCloud build_neighbour_cloud(const ParticleSet& p, const WallSet& walls)
     c.volume.push_back(p.volume[static_cast<Eigen::Index>(s)]);
   };
   // Left ghosts in ascending position are the mirrors of the sources taken in reverse order.
-  for (auto s = left.rbegin(); s != left.rend(); ++s) add(*s, -x(*s), -1.0);
+  for (auto s = left.rbegin(); s != left.rend(); ++s) add(*s, -x(*s), left_sign);
   c.first_real = c.size();
   c.real_count = n;
   for (std::size_t i = 0; i < n; ++i) add(i, x(i), 1.0);
-  for (auto s = right.rbegin(); s != right.rend(); ++s) add(*s, 2.0 * walls.length_m - x(*s), -1.0);
+  for (auto s = right.rbegin(); s != right.rend(); ++s) add(*s, 2.0 * walls.length_m - x(*s), right_sign);
   return c;
 }
 

@@ -20,9 +20,17 @@ struct NeighbourCloud {
   std::size_t size() const { return position_m.size(); }
 };
 
+// What lies beyond each end of the channel, as the sums see it.
+enum class EndGhosts {
+  None,    // nothing: kernels are truncated (an open end, as the solver sees it)
+  Mirror,  // a wall: mirrored ghosts with the velocity reversed
+  Extend   // mirrored ghosts with the velocity kept: the flow continues unchanged past an open end
+           // (used for output, so that depth is not halved at a free outfall)
+};
+
 struct WallSet {
-  bool left = true;   // wall at x = 0
-  bool right = true;  // wall at x = length
+  EndGhosts left = EndGhosts::Mirror;   // x = 0
+  EndGhosts right = EndGhosts::Mirror;  // x = length
   double length_m = 0.0;
 };
 

@@ -50,6 +50,7 @@ ErrorNorms compute_error_norms(std::span<const double> x_m, std::span<const doub
   double sum_depth_sq = 0.0;
   double sum_velocity_sq = 0.0;
   double max_depth_error_m = 0.0;
+  double sum_abs_depth_m = 0.0;
   double max_velocity_error_m_per_s = 0.0;
   std::size_t wet_points = 0;
   for (std::size_t i = 0; i < x_m.size(); ++i) {
@@ -64,11 +65,12 @@ ErrorNorms compute_error_norms(std::span<const double> x_m, std::span<const doub
     sum_depth_sq += depth_error_m * depth_error_m;
     sum_velocity_sq += velocity_error_m_per_s * velocity_error_m_per_s;
     max_depth_error_m = std::max(max_depth_error_m, std::abs(depth_error_m));
+    sum_abs_depth_m += std::abs(depth_error_m);
     max_velocity_error_m_per_s = std::max(max_velocity_error_m_per_s, std::abs(velocity_error_m_per_s));
     ++wet_points;
   }
   if (wet_points == 0) {
-    return {kNotANumber, kNotANumber, kNotANumber, kNotANumber, kNotANumber, kNotANumber, 0};
+    return {kNotANumber, kNotANumber, kNotANumber, kNotANumber, kNotANumber, kNotANumber, 0, kNotANumber};
   }
   const double count = static_cast<double>(wet_points);
   return {std::sqrt(sum_relative_depth_sq / count),
@@ -77,7 +79,8 @@ ErrorNorms compute_error_norms(std::span<const double> x_m, std::span<const doub
           std::sqrt(sum_velocity_sq / count),
           max_depth_error_m,
           max_velocity_error_m_per_s,
-          wet_points};
+          wet_points,
+          sum_abs_depth_m / count};
 }
 
 double front_position_m(std::span<const double> x_m, std::span<const double> depth_m, double dry_depth_m) {

@@ -45,6 +45,26 @@ ParticleSet random_particles(std::uint32_t seed, std::size_t n) {
   return p;
 }
 
+// At an open end extended for output the ghosts keep the particle's velocity: the flow continues past the end
+// instead of meeting a wall. A wall at the other end still reverses it.
+TEST(GhostWalls, ExtendedEndKeepsVelocity) {
+  const ParticleSet p = random_particles(7u, 400);
+  NeighbourCloud c = build_neighbour_cloud(p, WallSet{EndGhosts::Mirror, EndGhosts::Extend, kLength});
+  refresh_ghost_fields(c, p);
+  std::size_t extended = 0;
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    const auto s = static_cast<Eigen::Index>(c.source[k]);
+    if (k < c.first_real) {
+      EXPECT_EQ(c.velocity_m_per_s[k], -p.velocity_m_per_s[s]) << "entry " << k;
+    } else if (k >= c.first_real + c.real_count) {
+      ++extended;
+      EXPECT_EQ(c.position_m[k], 2.0 * kLength - p.position_m[s]) << "entry " << k;
+      EXPECT_EQ(c.velocity_m_per_s[k], p.velocity_m_per_s[s]) << "entry " << k;
+    }
+  }
+  EXPECT_GT(extended, 0u);
+}
+
 // Ghost k of the cloud mirrors a real particle: position reflected in its wall exactly as 2 x_w - x, velocity
 // reversed (the wall-normal velocity), volume, wetted area, smoothing length, Omega and bed copied; real entries are
 // the particles themselves. A mirror error is a wrong wall force.
@@ -52,7 +72,7 @@ TEST(GhostWalls, MirrorPositionsAndReverseVelocity) {
   for (std::uint32_t seed : {1u, 2u, 3u}) {
     SCOPED_TRACE(::testing::Message() << "seed " << seed);
     const ParticleSet p = random_particles(seed, 400);
-    NeighbourCloud c = build_neighbour_cloud(p, WallSet{true, true, kLength});
+    NeighbourCloud c = build_neighbour_cloud(p, WallSet{EndGhosts::Mirror, EndGhosts::Mirror, kLength});
     refresh_ghost_fields(c, p);
     ASSERT_EQ(c.velocity_m_per_s.size(), c.size());
     std::size_t left_ghosts = 0, right_ghosts = 0;
@@ -84,9 +104,12 @@ TEST(GhostWalls, CloudIsSortedAndHoldsEveryReal) {
   for (std::uint32_t seed : {4u, 5u, 6u}) {
     SCOPED_TRACE(::testing::Message() << "seed " << seed);
     const ParticleSet p = random_particles(seed, 500);
-    for (const WallSet walls : {WallSet{true, true, kLength}, WallSet{true, false, kLength},
-                                WallSet{false, true, kLength}, WallSet{false, false, kLength}}) {
-      SCOPED_TRACE(::testing::Message() << "left wall " << walls.left << ", right wall " << walls.right);
+    for (const WallSet walls : {WallSet{EndGhosts::Mirror, EndGhosts::Mirror, kLength},
+                                WallSet{EndGhosts::Mirror, EndGhosts::None, kLength},
+                                WallSet{EndGhosts::None, EndGhosts::Mirror, kLength},
+                                WallSet{EndGhosts::None, EndGhosts::None, kLength}}) {
+      SCOPED_TRACE(::testing::Message() << "left wall " << (walls.left == EndGhosts::Mirror) << ", right wall "
+                                        << (walls.right == EndGhosts::Mirror));
       const NeighbourCloud c = build_neighbour_cloud(p, walls);
       ASSERT_EQ(c.real_count, p.size());
       ASSERT_EQ(c.source.size(), c.size());
@@ -103,10 +126,10 @@ TEST(GhostWalls, CloudIsSortedAndHoldsEveryReal) {
                                   c.source.end());
       EXPECT_EQ(left.size(), c.first_real) << "a particle mirrored twice in the left wall";
       EXPECT_EQ(right.size(), c.size() - c.first_real - c.real_count) << "a particle mirrored twice in the right wall";
-      if (!walls.left) {
+      if (walls.left == EndGhosts::None) {
         EXPECT_EQ(c.first_real, 0u);
       }
-      if (!walls.right) {
+      if (walls.right == EndGhosts::None) {
         EXPECT_EQ(c.size(), c.first_real + c.real_count);
       }
       for (std::size_t k = 0; k < c.size(); ++k) {
@@ -125,7 +148,7 @@ TEST(GhostWalls, EveryInteractingParticleHasItsGhost) {
   for (std::uint32_t seed : {7u, 8u, 9u, 10u, 11u}) {
     SCOPED_TRACE(::testing::Message() << "seed " << seed);
     const ParticleSet p = random_particles(seed, 600);
-    const NeighbourCloud c = build_neighbour_cloud(p, WallSet{true, true, kLength});
+    const NeighbourCloud c = build_neighbour_cloud(p, WallSet{EndGhosts::Mirror, EndGhosts::Mirror, kLength});
     const std::set<std::size_t> left(c.source.begin(), c.source.begin() + static_cast<std::ptrdiff_t>(c.first_real));
     const std::set<std::size_t> right(c.source.begin() + static_cast<std::ptrdiff_t>(c.first_real + c.real_count),
                                       c.source.end());

@@ -76,9 +76,9 @@ double sloping_bed(double x_m) { return 0.2 + 0.01 * x_m; }
 // Interpolation
 
 TEST(ProfileInterpolation, ReproducesUniformState) {
+  // At l/dx = 1 the cubic spline is a partition of unity on a lattice, so the summation is exact there.
   const double depth_m = 0.7, velocity_m_per_s = 1.3, width_m = 2.0, spacing_m = 0.05;
-  // l/dx = 1.5: the ratio at which the plain SPH sum is biased by O(1e-3) on a lattice; Shepard is not.
-  const ParticleColumns particles = uniform_lattice(0.0, 10.0, spacing_m, depth_m, velocity_m_per_s, width_m, 1.5);
+  const ParticleColumns particles = uniform_lattice(0.0, 10.0, spacing_m, depth_m, velocity_m_per_s, width_m, 1.0);
   const std::vector<double> chainage = evenly_spaced(1.0, 9.0, 81);
 
   const ProfileFields fields = interpolate_profile(chainage, particles.view(), 1e-3, sloping_bed,
@@ -96,30 +96,46 @@ TEST(ProfileInterpolation, ReproducesUniformState) {
   }
 }
 
-TEST(ProfileInterpolation, KeepsUniformDepthUpToTheFront) {
-  // At the edge of a uniform block of particles the kernel is half truncated: the plain summation gives half the
-  // depth there, the Shepard-normalised interpolation the true depth.
+TEST(ProfileInterpolation, MatchesTheSolverSummationOnALattice) {
+  // The output depth is the solver's own summation: at l/dx = 1.5 a lattice sums to 244/243 at particles
+  // (the known +0.4 % bias), and the output at a particle position carries the same factor.
+  const double depth_m = 0.7, spacing_m = 0.05;
+  const ParticleColumns particles = uniform_lattice(0.0, 10.0, spacing_m, depth_m, 0.0, 1.0, 1.5);
+  const std::vector<double> chainage{particles.position_m[100], particles.position_m[101]};
+
+  const ProfileFields fields =
+      interpolate_profile(chainage, particles.view(), 1e-3, sloping_bed, [](double) { return 1.0; });
+
+  for (double depth : fields.water_depth_m) EXPECT_NEAR(depth, depth_m * 244.0 / 243.0, 1e-12);
+}
+
+TEST(ProfileInterpolation, TapersToZeroAcrossTheFront) {
+  // At the edge of a block of particles the kernel is half truncated: the summation gives half the depth
+  // there and falls to zero one support beyond the last particle, as a wet/dry front does; a
+  // Shepard-normalised depth would stay at the full depth up to the end of the support.
   const double depth_m = 0.25, spacing_m = 0.025, smoothing_m = 1.0 * spacing_m;
   const ParticleColumns particles = uniform_lattice(0.0, 3.0, spacing_m, depth_m, 0.0, 1.0, 1.0);
-  const double front_m = 3.0;  // the block's edge, half a spacing beyond its last particle
-  const std::vector<double> chainage{front_m};
+  const double edge_m = 3.0;  // the block's edge, half a spacing beyond its last particle
+  const double last_m = particles.position_m.back();
+  const std::vector<double> chainage{edge_m, last_m + 1.5 * smoothing_m, last_m + 2.0 * smoothing_m};
 
   const ProfileFields fields =
       interpolate_profile(chainage, particles.view(), 1e-3, [](double) { return 0.0; }, [](double) { return 1.0; });
 
-  double summation_depth_m = 0.0;  // the biased estimate, for contrast: sum_j V_j W / width
+  double summation_depth_m = 0.0;  // sum_j V_j W / width at the edge, computed here independently
   for (std::size_t j = 0; j < particles.position_m.size(); ++j) {
-    const double q = std::abs(front_m - particles.position_m[j]) / smoothing_m;
+    const double q = std::abs(edge_m - particles.position_m[j]) / smoothing_m;
     const double shape = q < 1.0 ? 1.0 - 1.5 * q * q + 0.75 * q * q * q : q < 2.0 ? 0.25 * std::pow(2.0 - q, 3) : 0.0;
-    const double kernel = 2.0 / (3.0 * smoothing_m) * shape;
-    summation_depth_m += particles.volume[j] * kernel;
+    summation_depth_m += particles.volume[j] * 2.0 / (3.0 * smoothing_m) * shape;
   }
-  EXPECT_NEAR(summation_depth_m, 0.5 * depth_m, 1e-3);
-  EXPECT_NEAR(fields.water_depth_m[0], depth_m, 1e-12);
+  EXPECT_NEAR(fields.water_depth_m[0], summation_depth_m, 1e-12);
+  EXPECT_NEAR(fields.water_depth_m[0], 0.5 * depth_m, 1e-3);
+  EXPECT_LT(fields.water_depth_m[1], 0.05 * depth_m);  // 1.5 l beyond the last particle: a thin tail
+  EXPECT_EQ(fields.wet[2], 0);                         // a full support beyond it: dry
 }
 
 TEST(ProfileInterpolation, MarksDryPointsBeyondFront) {
-  const double spacing_m = 0.05, smoothing_ratio = 1.2;
+  const double spacing_m = 0.05, smoothing_ratio = 1.0;
   const ParticleColumns particles = uniform_lattice(0.0, 5.0, spacing_m, 0.4, 0.9, 1.0, smoothing_ratio);
   const double front_m = 5.0, support_m = 2.0 * smoothing_ratio * spacing_m;
   const std::vector<double> chainage = evenly_spaced(0.0, 10.0, 41);
@@ -138,7 +154,8 @@ TEST(ProfileInterpolation, MarksDryPointsBeyondFront) {
       EXPECT_TRUE(std::isnan(fields.velocity_m_per_s[i]));
       EXPECT_TRUE(std::isnan(fields.water_surface_elevation_m[i]));
       EXPECT_TRUE(std::isnan(fields.discharge_m3_per_s[i]));
-    } else if (chainage[i] < front_m) {
+    } else if (chainage[i] > support_m && chainage[i] < front_m - support_m) {
+      // Away from both ends of the block (no ghosts here), the lattice sums exactly.
       EXPECT_EQ(fields.wet[i], 1);
       EXPECT_NEAR(fields.water_depth_m[i], 0.4, 1e-12);
     }

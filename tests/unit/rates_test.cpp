@@ -214,7 +214,7 @@ TEST(WettedArea, BedCoupledSummationIsConverged) {
     SCOPED_TRACE(::testing::Message() << "t = " << t << " s");
     if (t > 0.0) sim.advance_to(t);
     ParticleSet p = sim.particles();
-    NeighbourCloud cloud = build_neighbour_cloud(p, WallSet{true, true, s.channel.length_m});
+    NeighbourCloud cloud = build_neighbour_cloud(p, WallSet{EndGhosts::Mirror, EndGhosts::Mirror, s.channel.length_m});
     refresh_ghost_fields(cloud, p);
     SummationSettings settings;
     settings.relative_tolerance = s.numerics.depth_tolerance;
