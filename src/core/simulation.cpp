@@ -43,7 +43,7 @@ NeighbourCloud Simulation::output_cloud() const {
 }
 
 void Simulation::compute_rates() {
-  NeighbourCloud cloud = build_neighbour_cloud(particles_, walls(EndGhosts::None));
+  NeighbourCloud cloud = build_neighbour_cloud(particles_, walls(EndGhosts::Extend));
   // The surface-datum and difference forms need the depth of a flat surface to be exact: the
   // bed-coupled summation (wetted_area_summation.hpp). The bed-gradient form is the textbook plain sum.
   const bool bed_coupled = scene_.numerics.surface_gradient != SurfaceGradient::BedGradient &&

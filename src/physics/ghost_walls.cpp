@@ -33,8 +33,9 @@ NeighbourCloud build_neighbour_cloud(const ParticleSet& p, const WallSet& walls)
   std::vector<std::size_t> left, right;
   if (walls.left != EndGhosts::None) left = ghost_sources(p, [&](std::size_t i) { return x(i); });
   if (walls.right != EndGhosts::None) right = ghost_sources(p, [&](std::size_t i) { return walls.length_m - x(i); });
-  const double left_sign = walls.left == EndGhosts::Mirror ? -1.0 : 1.0;
-  const double right_sign = walls.right == EndGhosts::Mirror ? -1.0 : 1.0;
+  const auto length_of = [&](std::size_t i) {  // V/A, the stretch of channel a particle stands for (m)
+    return p.volume[static_cast<Eigen::Index>(i)] / p.wetted_area[static_cast<Eigen::Index>(i)];
+  };
 
   NeighbourCloud c;
   const std::size_t n = p.size();
@@ -44,12 +45,23 @@ NeighbourCloud build_neighbour_cloud(const ParticleSet& p, const WallSet& walls)
     c.velocity_sign.push_back(sign);
     c.volume.push_back(p.volume[static_cast<Eigen::Index>(s)]);
   };
-  // Left ghosts in ascending position are the mirrors of the sources taken in reverse order.
-  for (auto s = left.rbegin(); s != left.rend(); ++s) add(*s, -x(*s), left_sign);
+  if (walls.left == EndGhosts::Mirror) {
+    // Mirrors in ascending position: the sources taken in reverse order.
+    for (auto s = left.rbegin(); s != left.rend(); ++s) add(*s, -x(*s), -1.0);
+  } else if (!left.empty()) {
+    // The block of end particles repeated before itself, one particle length apart: the flow continues.
+    const double shift = x(left.back()) - x(left.front()) + length_of(left.front());
+    for (std::size_t s : left) add(s, x(s) - shift, 1.0);
+  }
   c.first_real = c.size();
   c.real_count = n;
   for (std::size_t i = 0; i < n; ++i) add(i, x(i), 1.0);
-  for (auto s = right.rbegin(); s != right.rend(); ++s) add(*s, 2.0 * walls.length_m - x(*s), right_sign);
+  if (walls.right == EndGhosts::Mirror) {
+    for (auto s = right.rbegin(); s != right.rend(); ++s) add(*s, 2.0 * walls.length_m - x(*s), -1.0);
+  } else if (!right.empty()) {
+    const double shift = x(right.back()) - x(right.front()) + length_of(right.back());
+    for (std::size_t s : right) add(s, x(s) + shift, 1.0);
+  }
   return c;
 }
 

@@ -1,6 +1,7 @@
 // Ghost-particle walls: each real particle near a wall at x_w is mirrored to x_g = 2 x_w - x_i with
 // u_g = -u_i (the wall-normal velocity reverses); volume, wetted area, smoothing length, grad-h factor
-// and bed elevation are copied. Ghosts take part in every sum and are never integrated.
+// and bed elevation are copied. Ghosts take part in every sum and are never integrated. At an open end
+// (free outfall) the ghosts instead continue the flow: translated copies, velocity kept.
 // The result is the "neighbour cloud": left ghosts, the real particles, right ghosts, in ascending
 // position order, so the neighbours of any point form one contiguous index range.
 #pragma once
@@ -24,8 +25,9 @@ struct NeighbourCloud {
 enum class EndGhosts {
   None,    // nothing: kernels are truncated (an open end, as the solver sees it)
   Mirror,  // a wall: mirrored ghosts with the velocity reversed
-  Extend   // mirrored ghosts with the velocity kept: the flow continues unchanged past an open end
-           // (used for output, so that depth is not halved at a free outfall)
+  Extend   // an open end: the block of particles next to it repeated beyond it, one particle length on,
+           // velocity kept: the flow continues unchanged (zero gradient), so neither the solver nor the
+           // output sees the depth halve at a free outfall. Mirroring instead would act as a wall.
 };
 
 struct WallSet {

@@ -45,24 +45,29 @@ ParticleSet random_particles(std::uint32_t seed, std::size_t n) {
   return p;
 }
 
-// At an open end extended for output the ghosts keep the particle's velocity: the flow continues past the end
-// instead of meeting a wall. A wall at the other end still reverses it.
-TEST(GhostWalls, ExtendedEndKeepsVelocity) {
+// At an open end the ghosts continue the flow (zero gradient): the block of end particles repeated beyond the end,
+// in order, one particle length (V/A) after the last particle, velocity kept. A wall at the other end still
+// mirrors and reverses. Mirroring at an open end would push back like a wall and hold the outflow.
+TEST(GhostWalls, ExtendedEndContinuesTheFlow) {
   const ParticleSet p = random_particles(7u, 400);
   NeighbourCloud c = build_neighbour_cloud(p, WallSet{EndGhosts::Mirror, EndGhosts::Extend, kLength});
   refresh_ghost_fields(c, p);
-  std::size_t extended = 0;
+  const std::size_t first_ghost = c.first_real + c.real_count;
+  ASSERT_LT(first_ghost, c.size());
+  const auto last = static_cast<Eigen::Index>(p.size() - 1);
+  const auto first_source = static_cast<Eigen::Index>(c.source[first_ghost]);
+  const double shift = p.position_m[last] - p.position_m[first_source] + p.volume[last] / p.wetted_area[last];
   for (std::size_t k = 0; k < c.size(); ++k) {
     const auto s = static_cast<Eigen::Index>(c.source[k]);
     if (k < c.first_real) {
       EXPECT_EQ(c.velocity_m_per_s[k], -p.velocity_m_per_s[s]) << "entry " << k;
-    } else if (k >= c.first_real + c.real_count) {
-      ++extended;
-      EXPECT_EQ(c.position_m[k], 2.0 * kLength - p.position_m[s]) << "entry " << k;
+    } else if (k >= first_ghost) {
+      EXPECT_DOUBLE_EQ(c.position_m[k], p.position_m[s] + shift) << "entry " << k;
       EXPECT_EQ(c.velocity_m_per_s[k], p.velocity_m_per_s[s]) << "entry " << k;
+      EXPECT_EQ(c.source[k], c.source[first_ghost] + (k - first_ghost)) << "entry " << k;  // in order
     }
   }
-  EXPECT_GT(extended, 0u);
+  EXPECT_EQ(c.source.back(), p.size() - 1);
 }
 
 // Ghost k of the cloud mirrors a real particle: position reflected in its wall exactly as 2 x_w - x, velocity

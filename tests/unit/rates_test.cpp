@@ -13,6 +13,7 @@
 
 #include "core/simulation.hpp"
 #include "physics/ghost_walls.hpp"
+#include "physics/momentum_equation.hpp"
 #include "physics/wetted_area_summation.hpp"
 
 namespace swesph {
@@ -131,18 +132,20 @@ TEST(UniformFlow, ZeroAccelerationOnFlatBed) {
 
 // Over a flat bed the pressure force between two particles is equal and opposite (m_ij = V_j, symmetric pair term),
 // so sum_i V_i a_i over all particles is zero to round-off: 1e-10 relative to sum_i V_i |a_i|. Ghosts must not take
-// part, since a wall's thrust is an external force (with walls the sum is the net wall thrust g (h1^2 - h2^2)/2 != 0),
-// so the 200 m channel has free outfalls at both ends: no ghosts at all. A 1 m / 0.1 m dam break with equal-volume
-// particles, so neighbouring smoothing lengths and Omega differ (the grad-h pair terms are not trivially equal).
+// part, since a wall's thrust is an external force (with walls the sum is the net wall thrust g (h1^2 - h2^2)/2 != 0,
+// and an open end's continuation ghosts carry the momentum flux), so the rates are recomputed on a cloud with no
+// ghosts at all. A 1 m / 0.1 m dam break with equal-volume particles, so neighbouring smoothing lengths and Omega
+// differ (the grad-h pair terms are not trivially equal).
 TEST(Momentum, PressureSumConservesMomentumOnFlatBed) {
   for (KernelType kernel : {KernelType::CubicSpline, KernelType::WendlandC2}) {
     SCOPED_TRACE(kernel == KernelType::CubicSpline ? "cubic_spline" : "wendland_c2");
     Scene s = dam_break(200.0, 100.0, 1.0, 0.1, 2000);
-    s.channel.left = BoundaryType::FreeOutfall;
-    s.channel.right = BoundaryType::FreeOutfall;
     s.particles.kernel = kernel;
     const Simulation sim(s);
-    const ParticleSet& p = sim.particles();
+    ParticleSet p = sim.particles();
+    NeighbourCloud cloud = build_neighbour_cloud(p, WallSet{EndGhosts::None, EndGhosts::None, s.channel.length_m});
+    refresh_ghost_fields(cloud, p);
+    compute_accelerations(p, cloud, Kernel(kernel), sim.section(), MomentumTerms{9.81, std::nullopt});
     const double net = (p.volume * p.acceleration_m_per_s2).sum();
     const double gross = (p.volume * p.acceleration_m_per_s2.abs()).sum();
     ASSERT_GT(gross, 0.0);
