@@ -50,7 +50,7 @@ std::string bench_cases(const std::vector<std::filesystem::path>& cases, const B
         positions += fmt::format("{}{:+.3f}", positions.empty() ? "" : "; ", *r.front_position_m - *r.exact_front_position_m);
     }
     if (last.still_water)
-      norms = fmt::format("surface change {:.1e} m, max |u| {:.1e} m/s", last.max_surface_change_m, last.max_speed_m_per_s);
+      norms = fmt::format("surface change {:.1e} m, max \\|u\\| {:.1e} m/s", last.max_surface_change_m, last.max_speed_m_per_s);
     const double particle_steps = static_cast<double>(last.steps) * static_cast<double>(last.initial_particles);
     table += fmt::format("| {} | {} | {} | {:.3f} | {:.3g} | {} | {} | {:.1e} |\n", scene.name, last.initial_particles,
                          last.steps, median, particle_steps / median, norms.empty() ? "-" : norms,
