@@ -25,7 +25,7 @@ struct CloudColumns {
 };
 
 CloudColumns cloud_of(const Simulation& sim) {
-  CloudColumns c{sim.output_cloud(), {}};
+  CloudColumns c{sim.neighbour_cloud(), {}};
   c.depth_m.resize(c.cloud.size());
   for (std::size_t k = 0; k < c.cloud.size(); ++k)
     c.depth_m[k] = sim.section().depth_m(c.cloud.wetted_area[k], c.cloud.position_m[k]);

@@ -31,19 +31,19 @@ double Simulation::total_volume() const {
   return sum;
 }
 
-WallSet Simulation::walls(EndGhosts open_end) const {
-  const auto end = [open_end](BoundaryType b) { return b == BoundaryType::Wall ? EndGhosts::Mirror : open_end; };
+WallSet Simulation::walls() const {
+  const auto end = [](BoundaryType b) { return b == BoundaryType::Wall ? EndGhosts::Mirror : EndGhosts::Extend; };
   return {end(scene_.channel.left), end(scene_.channel.right), scene_.channel.length_m};
 }
 
-NeighbourCloud Simulation::output_cloud() const {
-  NeighbourCloud cloud = build_neighbour_cloud(particles_, walls(EndGhosts::Extend));
+NeighbourCloud Simulation::neighbour_cloud() const {
+  NeighbourCloud cloud = build_neighbour_cloud(particles_, walls());
   refresh_ghost_fields(cloud, particles_);
   return cloud;
 }
 
 void Simulation::compute_rates() {
-  NeighbourCloud cloud = build_neighbour_cloud(particles_, walls(EndGhosts::Extend));
+  NeighbourCloud cloud = build_neighbour_cloud(particles_, walls());
   // The surface-datum and difference forms need the depth of a flat surface to be exact: the
   // bed-coupled summation (wetted_area_summation.hpp). The bed-gradient form is the textbook plain sum.
   const bool bed_coupled = scene_.numerics.surface_gradient != SurfaceGradient::BedGradient &&

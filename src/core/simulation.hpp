@@ -61,12 +61,12 @@ class Simulation {
   const VolumeLedger& ledger() const { return ledger_; }
   const RunStats& stats() const { return stats_; }
   double stable_time_step_s() const;
-  // The particles with ghosts at both ends (sorted) for output: walls mirrored, open ends extended.
-  NeighbourCloud output_cloud() const;
+  // The particles with their ghosts (sorted, ghost fields filled), as the sums see them: for output.
+  NeighbourCloud neighbour_cloud() const;
   Eigen::Index time_step_limiting_particle() const;  // the particle with the smallest l/(c + |u|)
 
  private:
-  WallSet walls(EndGhosts open_end) const;
+  WallSet walls() const;  // walls mirrored, free outfalls extended
   void step(double dt);
   void remove_outflow();
   void check_state() const;
