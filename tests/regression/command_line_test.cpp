@@ -86,7 +86,8 @@ TEST_F(CommandLine, BadCaseFileExitsWithCodeTwoNamingLineAndKey) {
   std::ofstream(bad) << "[scene]\nname = \"bad\"\nduration = 1.0\n[channel]\nlength = 10.0\n[initial]\ntype = "
                         "\"dam_break\"\ndam_position = 5.0\nupstream_depth = 1.0\ndownstream_depth = 0.1\n"
                         "[particles]\ncout = 100\n[output]\ntimes = [1.0]\n";
-  for (const std::string command : {"check " + bad.string(), "run " + bad.string() + " -o " + (directory_ / "x.nc").string()}) {
+  const std::string output = (directory_ / "x.nc").string();
+  for (const std::string& command : {"check " + bad.string(), "run " + bad.string() + " -o " + output}) {
     SCOPED_TRACE(command);
     const Outcome outcome = run(command);
     EXPECT_EQ(outcome.exit_code, 2) << outcome.output;
