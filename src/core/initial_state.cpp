@@ -1,6 +1,7 @@
 #include "core/initial_state.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <vector>
 
@@ -18,7 +19,9 @@ ParticleSet place_particles(const Scene& scene, const CrossSection& section,
                             const std::function<double(double)>& bed) {
   const double length = scene.channel.length_m;
   const std::size_t n = static_cast<std::size_t>(scene.particles.count);
-  // Cumulative wetted volume on a fine grid (linear within cells), to place equal-volume particles.
+  const double exponent = spacing_exponent(scene.particles.spacing);
+  // Particle density ~ A^exponent: cumulative of A^exponent over the wet channel on a fine grid (linear
+  // within cells); particle i sits where the cumulative reaches (i + 1/2)/n of the total.
   const std::size_t cells = std::max<std::size_t>(64 * n, 100000);
   const double cell = length / static_cast<double>(cells);
   std::vector<double> cumulative(cells + 1, 0.0);
@@ -26,36 +29,38 @@ ParticleSet place_particles(const Scene& scene, const CrossSection& section,
   for (std::size_t k = 0; k < cells; ++k) {
     const double xm = (static_cast<double>(k) + 0.5) * cell;
     const double depth = target_depth(xm);
-    cumulative[k + 1] = cumulative[k] + section.area_m2(depth, xm) * cell;
+    const double density = depth > 0.0 ? std::pow(section.area_m2(depth, xm), exponent) : 0.0;
+    cumulative[k + 1] = cumulative[k] + density * cell;
     if (depth > 0.0) {
-      wet_begin = std::min(wet_begin, xm - 0.5 * cell);
-      wet_end = std::max(wet_end, xm + 0.5 * cell);
+      wet_begin = std::min(wet_begin, static_cast<double>(k) * cell);
+      wet_end = std::max(wet_end, static_cast<double>(k + 1) * cell);
     }
   }
-  if (wet_end <= wet_begin) throw std::invalid_argument("the initial state holds no water");
   const double total = cumulative.back();
+  if (!(total > 0.0)) throw std::invalid_argument("the initial state holds no water");
+  // Uniform spacing is placed exactly, not through the summed grid: still water is exactly at rest only on
+  // an exact lattice.
+  const bool uniform = exponent == 0.0;
+  const double uniform_spacing = (wet_end - wet_begin) / static_cast<double>(n);
 
   ParticleSet p;
   p.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const auto e = static_cast<Eigen::Index>(i);
-    double x = 0.0;
-    if (scene.particles.spacing == ParticleSpacing::EqualVolume) {
-      const double target = (static_cast<double>(i) + 0.5) * total / static_cast<double>(n);
-      const auto it = std::lower_bound(cumulative.begin(), cumulative.end(), target);
-      const std::size_t k = std::clamp<std::size_t>(static_cast<std::size_t>(it - cumulative.begin()), 1, cells);
-      const double fraction = (target - cumulative[k - 1]) / (cumulative[k] - cumulative[k - 1]);
-      x = (static_cast<double>(k - 1) + fraction) * cell;
-      p.volume[e] = total / static_cast<double>(n);
-    } else {
-      const double spacing = (wet_end - wet_begin) / static_cast<double>(n);
-      x = wet_begin + (static_cast<double>(i) + 0.5) * spacing;
-      p.volume[e] = section.area_m2(target_depth(x), x) * spacing;
-    }
+    const double target = (static_cast<double>(i) + 0.5) * total / static_cast<double>(n);
+    const auto it = std::lower_bound(cumulative.begin(), cumulative.end(), target);
+    const std::size_t k = std::clamp<std::size_t>(static_cast<std::size_t>(it - cumulative.begin()), 1, cells);
+    const double fraction = (target - cumulative[k - 1]) / (cumulative[k] - cumulative[k - 1]);
+    const double x = uniform ? wet_begin + (static_cast<double>(i) + 0.5) * uniform_spacing
+                             : (static_cast<double>(k - 1) + fraction) * cell;
+    const double area = section.area_m2(target_depth(x), x);
+    // Local spacing (total/n) / A^exponent; the volume is the area over it (exactly total/n for equal volumes).
+    const double spacing = uniform ? uniform_spacing : total / static_cast<double>(n) / std::pow(area, exponent);
     p.position_m[e] = x;
+    p.volume[e] = exponent == 1.0 ? total / static_cast<double>(n) : area * spacing;
     p.bed_elevation_m[e] = bed(x);
     p.depth_m[e] = target_depth(x);
-    p.wetted_area[e] = section.area_m2(p.depth_m[e], x);
+    p.wetted_area[e] = area;
     p.smoothing_constant[e] = scene.particles.smoothing_ratio * p.volume[e];
     p.smoothing_length_m[e] = p.smoothing_constant[e] / p.wetted_area[e];
     p.grad_h_omega[e] = 1.0;

@@ -1,8 +1,11 @@
-// Initial particles from the scene's initial water profile.
-//   equal_volume spacing: every particle holds the same volume, so the spacing is proportional to
-//     1/A(x) (1/depth in a prismatic channel); this avoids a depth spike at a dam-break contact and a
-//     4-10x smaller time step;
-//   uniform spacing: equal spacing, V_i = A(x_i) dx.
+// Initial particles from the scene's initial water profile: particle density proportional to A(x)^p,
+// spacing dx_i ~ 1/A^p, volume V_i = A(x_i) dx_i:
+//   equal_volume (p = 1): every particle holds the same volume, spacing ~ 1/depth in a prismatic
+//     channel; no depth spike at a dam-break contact, the largest time step, but a shallow reach gets
+//     few particles (1/ratio times sparser than the deep one);
+//   graded (p = 1/2): spacing ~ 1/sqrt(depth), between the two;
+//   uniform (p = 0): equal spacing; the still-water lattice on which the surface-datum scheme is exactly
+//     at rest, and the finest shallow reach, at a smaller time step where volumes jump.
 // Each particle's smoothing constant is C_i = smoothing_ratio * V_i, so l_i = C_i / A_i is
 // smoothing_ratio times its local spacing V_i / A_i.
 #pragma once

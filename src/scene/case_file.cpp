@@ -49,7 +49,7 @@ downstream_depth = 1.0
 
 [particles]
 count = 8000
-spacing = "equal_volume"
+spacing = "graded"
 smoothing_ratio = 1.0
 kernel = "cubic_spline"
 
@@ -291,7 +291,9 @@ class CaseReader {
     particles.count = integer("particles.count");
     particles.spacing = to_enum<ParticleSpacing>(
         choice("particles.spacing"),
-        {{"equal_volume", ParticleSpacing::EqualVolume}, {"uniform", ParticleSpacing::Uniform}});
+        {{"equal_volume", ParticleSpacing::EqualVolume},
+         {"graded", ParticleSpacing::Graded},
+         {"uniform", ParticleSpacing::Uniform}});
     particles.smoothing_ratio = real("particles.smoothing_ratio");
     particles.kernel = to_enum<KernelType>(choice("particles.kernel"), {{"cubic_spline", KernelType::CubicSpline},
                                                                         {"wendland_c2", KernelType::WendlandC2}});
@@ -627,28 +629,29 @@ class CaseReader {
   }
 
   // Each wet reach of a dam break must hold at least one particle at its initial spacing, or the case has no
-  // resolution there at all. Equal-volume spacing is volume per particle / depth; uniform spacing is wet length /
-  // count. Both are per unit width; the width cancels.
+  // resolution there at all. The particle density is ~ depth^p (p = 1 equal volume, 1/2 graded, 0 uniform), so
+  // the spacing in a reach of depth d is (sum over wet reaches of d^p length) / count / d^p. Per unit width; the
+  // width cancels.
   void check_reaches_hold_particles(const Scene& scene) const {
     const auto& initial = scene.initial;
     const double count = scene.particles.count;
     const double upstream_length = initial.dam_position_m;
     const double downstream_length = scene.channel.length_m - initial.dam_position_m;
     const bool downstream_wet = initial.downstream_depth_m > 0.0;
-    const double volume = initial.upstream_depth_m * upstream_length +
-                          (downstream_wet ? initial.downstream_depth_m * downstream_length : 0.0);
-    const double wet_length = upstream_length + (downstream_wet ? downstream_length : 0.0);
-    const bool equal_volume = scene.particles.spacing == ParticleSpacing::EqualVolume;
+    const double p = spacing_exponent(scene.particles.spacing);
+    const double weight = std::pow(initial.upstream_depth_m, p) * upstream_length +
+                          (downstream_wet ? std::pow(initial.downstream_depth_m, p) * downstream_length : 0.0);
+    const char* spacing_name = p == 1.0 ? "equal_volume" : p == 0.0 ? "uniform" : "graded";
 
     const auto check = [&](std::string_view reach, double depth, double reach_length) {
-      const double spacing = equal_volume ? volume / count / depth : wet_length / count;
+      const double spacing = weight / count / std::pow(depth, p);
       if (spacing <= reach_length) return;
-      const double needed = equal_volume ? volume / (depth * reach_length) : wet_length / reach_length;
+      const double needed = weight / (std::pow(depth, p) * reach_length);
       fail(where_is("particles.count"),
            fmt::format("particles.count = {} gives an initial particle spacing of {:.4g} m {} the dam "
                        "(particles.spacing = \"{}\"), longer than that {:.4g} m reach; allowed: particles.count >= "
                        "{} for this case",
-                       scene.particles.count, spacing, reach, equal_volume ? "equal_volume" : "uniform", reach_length,
+                       scene.particles.count, spacing, reach, spacing_name, reach_length,
                        static_cast<long long>(std::ceil(needed))));
     };
     check("upstream of", initial.upstream_depth_m, upstream_length);

@@ -83,9 +83,10 @@ std::vector<ParameterSpec> build_parameters() {
       {.path = "particles.count", .kind = K::Integer, .unit = "-", .required = true, .range = at_least(10),
        .rule = "each wet reach must hold at least one particle",
        .description = "number of fluid particles at t = 0"},
-      {.path = "particles.spacing", .kind = K::Choice, .unit = "", .default_text = "equal_volume",
-       .choices = {"equal_volume", "uniform"},
-       .description = "initial placement: equal particle volumes (spacing ~ 1/depth), or uniform spacing"},
+      {.path = "particles.spacing", .kind = K::Choice, .unit = "", .default_text = "graded",
+       .choices = {"equal_volume", "graded", "uniform"},
+       .description = "initial placement: equal particle volumes (spacing ~ 1/depth), graded (spacing ~ "
+                      "1/sqrt(depth)), or uniform spacing"},
       {.path = "particles.smoothing_ratio", .kind = K::Real, .unit = "-", .default_number = 1.0,
        .range = closed(0.5, 3), .description = "smoothing length / particle spacing at t = 0"},
       {.path = "particles.kernel", .kind = K::Choice, .unit = "", .default_text = "cubic_spline",

@@ -11,7 +11,7 @@ enum class SectionType { UnitWidth, Rectangular };
 enum class BoundaryType { Wall, FreeOutfall };
 enum class BedShape { Flat, Step, ParabolicBump };
 enum class InitialStateType { DamBreak, LakeAtRest };
-enum class ParticleSpacing { EqualVolume, Uniform };
+enum class ParticleSpacing { EqualVolume, Graded, Uniform };
 enum class KernelType { CubicSpline, WendlandC2 };
 enum class StepClosure { Energy, Momentum };
 // How the surface gradient -g d(eta)/dx is discretised (momentum_equation.hpp explains each).
@@ -42,9 +42,22 @@ struct InitialSpec {
   double surface_elevation_m = 0.0;  // lake at rest
 };
 
+// Initial particle density ~ A^p (core/initial_state.hpp): equal_volume p = 1, graded 1/2, uniform 0.
+inline double spacing_exponent(ParticleSpacing spacing) {
+  switch (spacing) {
+    case ParticleSpacing::Uniform:
+      return 0.0;
+    case ParticleSpacing::Graded:
+      return 0.5;
+    case ParticleSpacing::EqualVolume:
+      break;
+  }
+  return 1.0;
+}
+
 struct ParticleSpec {
   int count = 0;
-  ParticleSpacing spacing = ParticleSpacing::EqualVolume;
+  ParticleSpacing spacing = ParticleSpacing::Graded;
   double smoothing_ratio = 1.0;  // smoothing length / particle spacing
   KernelType kernel = KernelType::CubicSpline;
 };

@@ -95,7 +95,7 @@ TEST(CaseFile, AbsentOptionalKeysTakeTheirDefaults) {
   EXPECT_EQ(scene.channel.left, BoundaryType::Wall);
   EXPECT_EQ(scene.channel.right, BoundaryType::Wall);
   EXPECT_EQ(scene.bed.shape, BedShape::Flat);  // no [bed] table: flat bed at 0
-  EXPECT_EQ(scene.particles.spacing, ParticleSpacing::EqualVolume);
+  EXPECT_EQ(scene.particles.spacing, ParticleSpacing::Graded);
   EXPECT_DOUBLE_EQ(scene.particles.smoothing_ratio, 1.0);
   EXPECT_EQ(scene.particles.kernel, KernelType::CubicSpline);
   EXPECT_DOUBLE_EQ(scene.numerics.depth_tolerance, 1e-12);
@@ -361,7 +361,7 @@ TEST(CaseFile, RejectsGridSpacingLongerThanChannel) {
 
 TEST(CaseFile, RejectsParticleSpacingLongerThanAWetReach) {
   // 10 equal-volume particles share 1100 m^2: 110 m^2 each, 110 m apart in the 1 m deep reach, which is 100 m long.
-  EXPECT_CONTAINS(error_of(with("count = 8000", "count = 10")),
+  EXPECT_CONTAINS(error_of(with("count = 8000", "count = 10\nspacing = \"equal_volume\"")),
                   "case.toml:15:9: particles.count = 10 gives an initial particle spacing of 110 m downstream "
                   "of the dam (particles.spacing = \"equal_volume\"), longer than that 100 m reach; allowed: "
                   "particles.count >= 11 for this case");

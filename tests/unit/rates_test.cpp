@@ -141,6 +141,7 @@ TEST(Momentum, PressureSumConservesMomentumOnFlatBed) {
     SCOPED_TRACE(kernel == KernelType::CubicSpline ? "cubic_spline" : "wendland_c2");
     Scene s = dam_break(200.0, 100.0, 1.0, 0.1, 2000);
     s.particles.kernel = kernel;
+    s.particles.spacing = ParticleSpacing::EqualVolume;  // smoothing lengths 10x apart across the dam
     const Simulation sim(s);
     ParticleSet p = sim.particles();
     NeighbourCloud cloud = build_neighbour_cloud(p, WallSet{EndGhosts::None, EndGhosts::None, s.channel.length_m});
