@@ -57,8 +57,12 @@ RecordReport compare(const Simulation& sim, const SceneReference& ref, const Sce
     // Both fronts by the same definition: where the depth falls to the dry threshold.
     std::vector<double> exact_depth(chainage.size());
     for (std::size_t k = 0; k < chainage.size(); ++k) exact_depth[k] = ref.solution->at(chainage[k], r.time_s).depth_m;
-    r.front_position_m = front_position_m(span_of(p.position_m), span_of(p.depth_m), dry);
-    r.exact_front_position_m = front_position_m(chainage, exact_depth, dry);
+    // Once the exact front has left through the end there is no front to compare.
+    const double exact_front = front_position_m(chainage, exact_depth, dry);
+    if (exact_front < chainage.back()) {
+      r.front_position_m = front_position_m(span_of(p.position_m), span_of(p.depth_m), dry);
+      r.exact_front_position_m = exact_front;
+    }
   }
   return r;
 }
@@ -99,7 +103,9 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
   ProfileWriter writer(options.output, chainage,
                        {"", scene.source_file, scene.name, ""}, options.overwrite);
   const auto bed = [&sim](double x) { return sim.bathymetry().elevation_m(x); };
-  const auto width = [&sim](double x) { return sim.section().top_width_m(1.0, x); };
+  // The width at the bed: unit-width and rectangular sections have one width at every depth (a section
+  // whose width varies with depth will need the local depth here).
+  const auto width = [&sim](double x) { return sim.section().top_width_m(0.0, x); };
 
   std::vector<double> times = scene.output.times_s;
   if (times.empty() || times.back() < scene.duration_s) times.push_back(scene.duration_s);
@@ -108,7 +114,7 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
       if (t > sim.time_s()) sim.advance_to(t);
       const CloudColumns cloud = cloud_of(sim);
       const ProfileFields grid = interpolate_profile(chainage, cloud.view(), scene.numerics.dry_depth_m, bed, width);
-      if (writer.records_written() == 0 || t > sim.time_s() - 1e-12) writer.write_record(sim.time_s(), grid);
+      writer.write_record(sim.time_s(), grid);
       report.records.push_back(compare(sim, ref, alternative, chainage, grid));
     }
   } catch (const InstabilityError& e) {

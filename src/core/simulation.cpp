@@ -121,18 +121,24 @@ void Simulation::remove_outflow() {
 
 void Simulation::check_state() const {
   const ParticleSet& p = particles_;
+  const double length = scene_.channel.length_m;
+  const bool left_wall = scene_.channel.left == BoundaryType::Wall;
+  const bool right_wall = scene_.channel.right == BoundaryType::Wall;
+  const auto fail = [&](Eigen::Index i, const std::string& what) {
+    throw InstabilityError(fmt::format(
+        "unstable at t = {:.6g} s, step {}: particle {} near x = {:.6g} m {} (depth {:.6g} m, velocity {:.6g} m/s, "
+        "smoothing length {:.3g} m); try a smaller numerics.cfl or more artificial viscosity",
+        time_s_, stats_.steps, i, p.position_m[i], what, p.depth_m[i], p.velocity_m_per_s[i], p.smoothing_length_m[i]));
+  };
   for (Eigen::Index i = 0; i < p.position_m.size(); ++i) {
     const double fields[] = {p.position_m[i], p.velocity_m_per_s[i], p.depth_m[i], p.acceleration_m_per_s2[i]};
     const char* names[] = {"position", "velocity", "depth", "acceleration"};
     for (int f = 0; f < 4; ++f)
-      if (!std::isfinite(fields[f]))
-        throw InstabilityError(fmt::format(
-            "unstable at t = {:.6g} s, step {}: particle {} near x = {:.6g} m has a non-finite {} "
-            "(depth {:.6g} m, velocity {:.6g} m/s); try a smaller numerics.cfl or more artificial viscosity",
-            time_s_, stats_.steps, i, p.position_m[i], names[f], p.depth_m[i], p.velocity_m_per_s[i]));
-    if (p.depth_m[i] <= 0.0)
-      throw InstabilityError(fmt::format("unstable at t = {:.6g} s: particle {} at x = {:.6g} m has depth {:.6g} m",
-                                         time_s_, i, p.position_m[i], p.depth_m[i]));
+      if (!std::isfinite(fields[f])) fail(i, fmt::format("has a non-finite {}", names[f]));
+    if (p.depth_m[i] <= 0.0) fail(i, "has a depth that is not positive");
+    // The ghosts mirror particles inside the channel; one outside a wall has gone through it.
+    if ((left_wall && p.position_m[i] < 0.0) || (right_wall && p.position_m[i] > length))
+      fail(i, "has passed through a wall");
   }
 }
 
@@ -153,11 +159,11 @@ void Simulation::advance_to(double end_time_s, const std::function<void(const Si
     if (time_s_ + dt > end_time_s - tiny) dt = end_time_s - time_s_;
     else if (time_s_ + 1.5 * dt > end_time_s) dt = 0.5 * (end_time_s - time_s_);
     step(dt);
+    ledger_.current = total_volume();
     check_state();
     if (on_step) on_step(*this);
   }
   time_s_ = std::max(time_s_, end_time_s);
-  ledger_.current = total_volume();
 }
 
 }  // namespace swesph

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "physics/neighbour_search.hpp"
+#include "physics/wetted_area_summation.hpp"
 
 namespace swesph {
 
@@ -46,7 +47,7 @@ void accelerations(K kernel, ParticleSet& p, const NeighbourCloud& c, const Cros
       const double vj = c.volume[j];
       switch (form) {
         case SurfaceGradient::SurfaceDatum: {
-          const double mass = vj + spacing[j] * width_i * (c.bed_elevation_m[j] - zi);
+          const double mass = surface_datum_mass(vj, c.wetted_area[j], width_i, c.bed_elevation_m[j], zi);
           pressure += mass * (pressure_factor[i] * grad_i + pressure_factor[j] * grad_j);
           break;
         }

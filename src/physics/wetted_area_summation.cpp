@@ -39,8 +39,9 @@ void summation_pass(K kernel, ParticleSet& p, const NeighbourCloud& cloud, const
       double sum = 0.0, sum_dl = 0.0;
       for (std::size_t j = hint.begin; j < hint.end; ++j) {
         const double r = xi - x[j];
-        double m = cloud.volume[j];
-        if (bed_coupled) m += cloud.volume[j] / cloud.wetted_area[j] * width * (cloud.bed_elevation_m[j] - zi);
+        const double m = bed_coupled ? surface_datum_mass(cloud.volume[j], cloud.wetted_area[j], width,
+                                                          cloud.bed_elevation_m[j], zi)
+                                     : cloud.volume[j];
         double w, w_dl;
         kernel.value_and_d_dl(r, inv_l, w, w_dl);
         sum += m * w;
@@ -84,20 +85,16 @@ SummationStats sum_wetted_area(ParticleSet& p, NeighbourCloud& cloud, const Kern
       summation_pass(k, p, cloud, section, reference_length, settings, bed_coupled, active, changed, stats);
     });
     if (!bed_coupled) break;
-    // Next pass: only the particles that see a changed area (their masses m_ij moved).
+    if (std::none_of(changed.begin(), changed.end(), [](char c) { return c != 0; })) break;
+    // Next pass: only the particles with a changed area in their own support (their masses m_ij moved).
     refresh_ghost_fields(cloud, p);
-    std::fill(active.begin(), active.end(), 0);
-    bool any = false;
     IndexRange hint{cloud.first_real, cloud.first_real};
     for (std::size_t k = 0; k < n; ++k) {
-      if (!changed[k]) continue;
-      any = true;
-      const double l = p.smoothing_length_m[static_cast<Eigen::Index>(k)];
-      // A neighbour i sees k if |x_i - x_k| < 2 l_i; l_i may exceed l_k, so reach twice as far.
-      hint = range_within(cloud.position_m, cloud.position_m[cloud.first_real + k], 2.0 * kernel_support_factor * l, hint);
-      for (std::size_t j = hint.begin; j < hint.end; ++j) active[cloud.source[j]] = 1;
+      const auto i = static_cast<Eigen::Index>(k);
+      hint = range_within(cloud.position_m, p.position_m[i], kernel_support_factor * p.smoothing_length_m[i], hint);
+      active[k] = 0;
+      for (std::size_t j = hint.begin; j < hint.end && !active[k]; ++j) active[k] = changed[cloud.source[j]];
     }
-    if (!any) break;
   }
   return stats;
 }

@@ -10,12 +10,21 @@
 // l is capped at max_smoothing_growth times its initial value (isolated particles at a wet/dry
 // front), where A is a plain sum.
 #pragma once
+#include <algorithm>
+
 #include "core/particle_set.hpp"
 #include "physics/cross_section.hpp"
 #include "physics/ghost_walls.hpp"
 #include "physics/kernel.hpp"
 
 namespace swesph {
+
+// The surface-datum mass of neighbour j as particle i sees it: j's water column measured from i's bed,
+// m_ij = V_j + (V_j/A_j) B_i (z_j - z_i), i.e. (V_j/A_j) B_i (eta_j - z_i) in a prismatic channel; never
+// negative: a neighbour whose surface lies below i's bed holds no water above it (a drop onto a dry bed).
+inline double surface_datum_mass(double volume_j, double area_j, double width_i, double bed_j, double bed_i) {
+  return std::max(0.0, volume_j + volume_j / area_j * width_i * (bed_j - bed_i));
+}
 
 struct SummationStats {
   long long newton_iterations = 0;

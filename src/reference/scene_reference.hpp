@@ -1,9 +1,9 @@
 // Which analytic solution, if any, a scene can be compared with:
 //   dam break, flat bed, wet downstream -> Stoker;  dry downstream -> Ritter;
-//   dam break at a bed step             -> the step Riemann solution (energy closure; momentum reported);
+//   dam break up a bed step             -> the step Riemann solution (energy closure; momentum reported);
 //   lake at rest                         -> still water (friction or not: nothing moves).
 // Dam breaks with Manning friction have none.
-// valid_until_s() is when the exact solution stops applying (a wave reaching a wall it ignores).
+// valid_until_s is when the exact solution stops applying: the first wave reaching a wall it ignores.
 #pragma once
 #include <limits>
 #include <memory>

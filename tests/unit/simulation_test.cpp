@@ -27,6 +27,22 @@ Scene dam_break(double length_m, double dam_m, double upstream_m, double downstr
   return s;
 }
 
+// Water falling down a 1 m drop onto a dry bed: the neighbours' water columns seen from the upper particles'
+// beds would be negative without the clip in surface_datum_mass; with it the run stays finite and positive for 1 s
+// (0.5 m of water, 20 m channel, drop at 10 m, 1000 particles) and keeps every particle.
+TEST(Simulation, WaterFallsDownADropOntoADryBed) {
+  Scene s = dam_break(20.0, 10.0, 0.5, 0.0, 1000, 1.0);
+  s.bed.shape = BedShape::Step;
+  s.bed.step_position_m = 10.0;
+  s.bed.step_height_m = -1.0;
+  Simulation sim(s);
+  sim.advance_to(1.0);
+  EXPECT_EQ(sim.particles().size(), 1000u);
+  EXPECT_GT(sim.particles().depth_m.minCoeff(), 0.0);
+  EXPECT_GT(sim.particles().position_m.maxCoeff(), 10.5);  // water has gone over the edge
+  EXPECT_LT(sim.particles().velocity_m_per_s.abs().maxCoeff(), 10.0);
+}
+
 // Particle volumes are constant and particles cannot leave a channel walled at both ends, so the ledger must balance
 // to round-off after 1 s of a 1 m / 0.5 m dam break with 400 particles: |imbalance| < 1e-12, and no particle lost.
 TEST(Simulation, ConservesVolumeToRoundOffInClosedChannel) {
