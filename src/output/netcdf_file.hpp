@@ -2,7 +2,7 @@
 // It covers what the output writers need (create or open, define dimensions and variables with chunking,
 // compression and fill values, put attributes, put whole variables or hyperslabs, sync, close) and turns every
 // netCDF error into swesph::OutputError naming the file, the variable and nc_strerror's reason.
-// We use netCDF-C directly because netcdf-cxx4 4.3.1 is stale (DESIGN.md section 6).
+// We use netCDF-C directly because netcdf-cxx4 4.3.1 is stale (data/DESIGN.md section 6).
 #pragma once
 #include <cstddef>
 #include <filesystem>
@@ -109,7 +109,7 @@ class NetcdfFile {
   int ncid_ = -1;
 };
 
-// Attributes must be ASCII (DESIGN.md section 6: some readers mis-decode UTF-8 in NC_CHAR). Each non-ASCII
+// Attributes must be ASCII (data/DESIGN.md section 6: some readers mis-decode UTF-8 in NC_CHAR). Each non-ASCII
 // UTF-8 code point (e.g. in a user's directory name) becomes one '?', so a path never aborts a run.
 std::string ascii_only(std::string_view text);
 

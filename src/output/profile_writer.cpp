@@ -1,4 +1,4 @@
-// Writes the profile file (schema in profile_writer.hpp and DESIGN.md section 6): header at construction, then one
+// Writes the profile file (schema in profile_writer.hpp and data/DESIGN.md section 6): header at construction, then one
 // synced record per write_record. Field variables are float: 7 significant digits resolve 1 um of a 10 m depth and
 // 0.1 mm of a 1000 m surface elevation, and halve the file against double.
 #include "output/profile_writer.hpp"
@@ -26,7 +26,7 @@ constexpr const char* swesph_version_text = "swesph";
 
 // Dry nodes and other missing values; the value of data/channel_profiles.cdl, far outside any physical field.
 constexpr float field_fill_value = -9999.0f;
-// DESIGN.md section 6 asks for deflate level 1-4; 2 is most of level 4's gain at a fraction of its cost.
+// data/DESIGN.md section 6 asks for deflate level 1-4; 2 is most of level 4's gain at a fraction of its cost.
 constexpr int deflate_level = 2;
 
 // One (time, chainage) float field of the file and the ProfileFields column it is written from.
@@ -40,7 +40,7 @@ struct RecordField {
   std::vector<double> ProfileFields::*values;
 };
 
-// Names and standard names from DESIGN.md section 6 (checked against the CF standard name table v83). When the
+// Names and standard names from data/DESIGN.md section 6 (checked against the CF standard name table v83). When the
 // UGRID mesh is added, the `mesh`, `location` and `coordinates` attributes go on every entry here.
 const std::array<RecordField, 4> record_fields{{
     {"water_depth", "sea_floor_depth_below_sea_surface", "water depth", "m", "time: point", nullptr,
@@ -118,7 +118,7 @@ void ProfileWriter::define_dimensions_and_coordinates(std::span<const double> ch
   chainage_dimension_ = file_.define_dimension("chainage", chainage_m.size());
 
   // The scene has no calendar start yet, so time 0 of the run is mapped to the Unix epoch: decoded times are
-  // then 1970-01-01 plus the simulated time. When scenes gain a start date it goes here (DESIGN.md:
+  // then 1970-01-01 plus the simulated time. When scenes gain a start date it goes here (data/DESIGN.md:
   // "seconds since <scene start>").
   time_variable_ = file_.define_variable("time", NC_DOUBLE, std::array{time_dimension_});
   file_.put_attribute(time_variable_, "standard_name", "time");
@@ -128,7 +128,7 @@ void ProfileWriter::define_dimensions_and_coordinates(std::span<const double> ch
   file_.put_attribute(time_variable_, "calendar", "standard");
 
   // Coordinates carry no _FillValue (CF) and chainage no axis attribute: it is a distance along a curved
-  // centreline, not an X axis (DESIGN.md section 6).
+  // centreline, not an X axis (data/DESIGN.md section 6).
   chainage_variable_ = file_.define_variable("chainage", NC_DOUBLE, std::array{chainage_dimension_});
   file_.put_attribute(chainage_variable_, "long_name", "distance along channel centreline from upstream boundary");
   file_.put_attribute(chainage_variable_, "units", "m");
@@ -244,7 +244,7 @@ void ProfileWriter::write_record(double time_s, const ProfileFields& fields) {
     file_.put_slice(record_variables_[k], start, count, with_fill_values(fields.*record_fields[k].values));
   }
   file_.put_slice(wet_variable_, start, count, fields.wet);
-  file_.sync();  // without it, nothing written survives a killed run (DESIGN.md section 6)
+  file_.sync();  // without it, nothing written survives a killed run (data/DESIGN.md section 6)
 
   ++records_written_;
   last_time_s_ = time_s;

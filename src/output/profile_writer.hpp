@@ -1,5 +1,5 @@
 // The profile file: one netCDF-4 file per run holding the fields interpolated onto fixed chainage points,
-// one record per output time (DESIGN.md section 6, data/channel_profiles.cdl).
+// one record per output time (data/DESIGN.md section 6, data/channel_profiles.cdl).
 //   dims:  time (unlimited), chainage (N)
 //   vars:  time(time), chainage(chainage), mesh1d_node_z(chainage),
 //          water_depth, water_surface_elevation, velocity, discharge, wet (time, chainage)

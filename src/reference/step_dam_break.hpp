@@ -15,7 +15,7 @@
 //            hydrostatic pressure of the upstream water, force g dz (d1 - dz/2) per unit width, so
 //            d1 u1^2 + g d1^2/2 - g dz (d1 - dz/2) = d2 u2^2 + g d2^2/2,
 //            i.e. d1 u1^2 + g (d1 - dz)^2/2 = d2 u2^2 + g d2^2/2 (momentum flux measured above the step top).
-//            This face-force form is the one that reproduces DESIGN.md's values (d1 = 3.11268, d2 = 1.88854,
+//            This face-force form is the one that reproduces data/DESIGN.md's values (d1 = 3.11268, d2 = 1.88854,
 //            S = 5.17274 for 4 m | 1 m over a 1 m step); other plausible forms do not: g dz (d1 + d2)/2 gives
 //            d1 = 3.08561, g dz d1 gives 3.25085, g dz (d2 + dz/2) gives 3.06677.
 // Solved as nested 1D bracketed problems in d1 on the subcritical branch [4 d0/9, d0] (c1 >= 2 c0/3, so q(d1) is

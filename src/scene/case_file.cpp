@@ -23,7 +23,7 @@ namespace {
 // Kept identical to cases/dam_break_wet_0.1.toml (a test compares the two).
 constexpr std::string_view kDefaultCaseText = R"toml(# Wet-bed dam break, downstream/upstream depth ratio 0.1.
 #
-# Source: the SPH-SWE source paper's wet-bed dam break (DESIGN.md section 4: 200 m frictionless channel, dam at
+# Source: the SPH-SWE source paper's wet-bed dam break (data/DESIGN.md section 4: 200 m frictionless channel, dam at
 # 100 m, 10 m of still water upstream, t = 6 s, 8000 particles, L2 = 0.038); Stoker (1957); SWASHES (Delestre et
 # al. 2013), "dam break on a wet domain without friction".
 # Reference solution (Stoker, g = 9.81 m s-2, t = 6 s): rarefaction head at x = 40.57 m, tail at x = 106.64 m;

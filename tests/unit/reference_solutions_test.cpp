@@ -1,6 +1,6 @@
-// Claims about the analytic reference solutions and error norms, checked against DESIGN.md section 4.
+// Claims about the analytic reference solutions and error norms, checked against data/DESIGN.md section 4.
 //
-// Tolerances on DESIGN values are half a unit in the last printed digit (a value printed 3.96175 must lie in
+// Tolerances on data/DESIGN.md values are half a unit in the last printed digit (a value printed 3.96175 must lie in
 // [3.961745, 3.961755]); derived identities (conservation, jump conditions, hand-computed norms) are held to
 // round-off. g = 9.81 m/s^2 unless a test says otherwise.
 #include <gtest/gtest.h>
@@ -41,7 +41,7 @@ double volume_per_width_m2(const ReferenceSolution& ref, double start_m, double 
   return volume;
 }
 
-// Ritter (1892), DESIGN 4: h0 = 0.25 m, dam at 3.37 m in a 7.3 m channel.
+// Ritter (1892), data/DESIGN.md section 4: h0 = 0.25 m, dam at 3.37 m in a 7.3 m channel.
 // c0 = sqrt(g h0) = 1.56605 m/s; front speed 2 c0; dam site d = 4 h0/9 = 0.1111 m, u = 2 c0/3 = 1.044 m/s;
 // front reaches 7.3 m at t = (7.3 - 3.37)/(2 c0) = 1.2548 s; rarefaction head reaches x = 0 at 3.37/c0 = 2.152 s.
 TEST(Ritter, MatchesDesignValues) {
@@ -89,7 +89,7 @@ TEST(Ritter, ConservesVolumeUntilTheWallReflection) {
   }
 }
 
-// Stoker, DESIGN 4 (hu = 10 m, dam at 100 m of 200 m, t = 6 s): intermediate state from
+// Stoker, data/DESIGN.md section 4 (hu = 10 m, dam at 100 m of 200 m, t = 6 s): intermediate state from
 // 2 (cL - cm) = (hm - hR) sqrt(g (hm + hR)/(2 hm hR)), um = 2 (cL - cm), S = hm um/(hm - hR).
 // ratio 0.1: 3.96175 m, 7.34077 m/s, 9.81929 m/s, shock at 100 + 6 S = 158.92 m;
 // ratio 0.25: 5.51747, 5.09496, 9.31619; ratio 0.5: 7.26920, 2.91993, 9.35376.
@@ -139,7 +139,7 @@ TEST(Stoker, SatisfiesJumpConditionsAndConservesVolume) {
   EXPECT_THROW(StokerDamBreak(10.0, 10.0, 100.0), std::invalid_argument);
 }
 
-// Step dam break, DESIGN 4 (4 m | 1 m over a 1 m step at 10 m, t = 1 s), energy closure (SWASHES; Han & Warnecke
+// Step dam break, data/DESIGN.md section 4 (4 m | 1 m over a 1 m step at 10 m, t = 1 s), energy closure (SWASHES; Han & Warnecke
 // 2014): h1 u1 = h2 u2, h1 + u1^2/(2g) = h2 + u2^2/(2g) + dz, u1 = 2 (c0 - c1), shock into the 1 m still water.
 // h1 = 3.09228, u1 = 1.51287, h2 = 1.89991, u2 = 2.46233, S = 5.19851.
 TEST(StepDamBreak, EnergyClosureMatchesSwashes) {
@@ -303,7 +303,7 @@ TEST(ShockPosition, FindsTheRightmostDownwardCrossing) {
 }
 
 // Stoker ratio 0.1 at t = 6 s sampled every 1 mm, threshold (hm + hR)/2: the crossing falls midway between the
-// last intermediate and first downstream sample, within 0.5 mm of 100 + 6 S = 158.92 m (DESIGN, 2 decimals).
+// last intermediate and first downstream sample, within 0.5 mm of 100 + 6 S = 158.92 m (data/DESIGN.md, 2 decimals).
 TEST(ShockPosition, RecoversTheStokerShockAt158Point92Metres) {
   const StokerDamBreak stoker(10.0, 1.0, 100.0, kGravity);
   const std::vector<double> x_m = uniform_grid(0.0, 200.0, 200000);

@@ -1,5 +1,5 @@
 // Verification: the shipped cases, run end to end through run_scene(), against their analytic solutions, held to
-// the bars of the issue (the source paper's Table 1 norms, DESIGN.md section 4).
+// the bars of the issue (the source paper's Table 1 norms, data/DESIGN.md section 4).
 //
 // The norm is the paper's: for depth d at the N wet points (exact depth > numerics.dry_depth),
 //   L2 = sqrt( (1/N) sum_i ((d_i - d_i^exact) / d_i^exact)^2 ),
@@ -24,7 +24,7 @@
 namespace swesph {
 namespace {
 
-// The paper's L2 depth norms (DESIGN.md section 4, Table 1) and the issue's other bars.
+// The paper's L2 depth norms (data/DESIGN.md section 4, Table 1) and the issue's other bars.
 constexpr double kPaperL2DryBed = 0.0982;  // Ritter, at 0.5, 1.0, 1.5 and 2.0 s, 674 particles
 constexpr double kPaperL2WetBed = 0.038;   // Stoker, t = 6 s, each ratio, 8000 particles
 constexpr double kPaperL2Step = 0.219;     // step dam break, t = 1 s, 2000 particles
@@ -135,7 +135,7 @@ class DamBreakStep : public SceneRunTest {};
 // with u1 = 2 (c0 - c1), then (d2, u2) on it with
 //   d1 u1 = d2 u2,  d1 + u1^2/(2g) = d2 + u2^2/(2g) + 1 m,  u2 = (d2 - 1) sqrt(g (d2 + 1) / (2 d2)),
 // giving d1 = 3.09228 m, u1 = 1.51287 m/s, d2 = 1.89991 m, u2 = 2.46233 m/s, shock speed 5.19851 m/s (at 15.1985 m).
-// The paper's initial depths are not stated; this is DESIGN's SWASHES setup, at the paper's 2000 particles.
+// The paper's initial depths are not stated; this is data/DESIGN.md's SWASHES setup, at the paper's 2000 particles.
 // The shock is also held to the 0.3 m of the Stoker bar.
 TEST_F(DamBreakStep, MatchesEnergyClosure) {
   const Scene scene = load("dam_break_step");

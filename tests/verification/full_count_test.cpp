@@ -21,7 +21,7 @@
 namespace swesph {
 namespace {
 
-constexpr double kPaperL2WetBed = 0.038;   // DESIGN.md section 4, Table 1: Stoker, 8000 particles, t = 6 s
+constexpr double kPaperL2WetBed = 0.038;   // data/DESIGN.md section 4, Table 1: Stoker, 8000 particles, t = 6 s
 constexpr double kShockTolerance_m = 0.3;  // the shock bar at t = 6 s
 constexpr int kPaperWetBedParticles = 8000;
 
