@@ -113,7 +113,8 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
     for (double t : times) {
       if (t > sim.time_s()) sim.advance_to(t);
       const CloudColumns cloud = cloud_of(sim);
-      const ProfileFields grid = interpolate_profile(chainage, cloud.view(), scene.numerics.dry_depth_m, bed, width);
+      const ProfileFields grid =
+          interpolate_profile(chainage, cloud.view(), scene.numerics.dry_depth_m, bed, width, scene.particles.kernel);
       writer.write_record(sim.time_s(), grid);
       report.records.push_back(compare(sim, ref, alternative, chainage, grid));
     }

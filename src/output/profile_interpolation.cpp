@@ -1,5 +1,6 @@
-// SPH interpolation of particle depth and velocity onto chainage points (see the header for the formulas). Neighbours of a point are found by binary search on the sorted particle positions within the
-// largest support 2 * max_j l_j, then each particle's own support 2 l_j decides whether it contributes.
+// SPH interpolation of particle depth and velocity onto chainage points (see the header for the formulas).
+// Neighbours of a point are found by binary search on the sorted particle positions within the largest support
+// 2 * max_j l_j, then each particle's own support 2 l_j decides whether it contributes.
 #include "output/profile_interpolation.hpp"
 
 #include <algorithm>
@@ -9,25 +10,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "physics/kernel.hpp"
+
 namespace swesph {
 
 namespace {
-
-// 1D cubic spline kernel W(r, l) = (2/(3l)) {1 - 1.5q^2 + 0.75q^3, q < 1; 0.25(2-q)^3, 1 <= q < 2; 0}, q = |r|/l.
-// Kept local so that the output does not depend on physics/kernel.hpp (owned elsewhere); it must stay the same
-// kernel as the solver's cubic spline for the interpolant to match the solver's own summation.
-double cubic_spline_kernel(double distance_m, double smoothing_length_m) {
-  const double q = std::abs(distance_m) / smoothing_length_m;
-  const double normalisation = 2.0 / (3.0 * smoothing_length_m);
-  if (q < 1.0) return normalisation * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
-  if (q < 2.0) {
-    const double two_minus_q = 2.0 - q;
-    return normalisation * 0.25 * two_minus_q * two_minus_q * two_minus_q;
-  }
-  return 0.0;
-}
-
-constexpr double kernel_support_in_smoothing_lengths = 2.0;
 
 void validate(const ParticleView& particles) {
   const std::size_t count = particles.position_m.size();
@@ -53,11 +40,10 @@ void validate(const ParticleView& particles) {
   }
 }
 
-}  // namespace
-
-ProfileFields interpolate_profile(std::span<const double> chainage_m, const ParticleView& particles,
-                                  double dry_depth_m, const std::function<double(double)>& bed_elevation_at,
-                                  const std::function<double(double)>& width_at) {
+template <class K>
+ProfileFields interpolate_with(K kernel_of, std::span<const double> chainage_m, const ParticleView& particles,
+                               double dry_depth_m, const std::function<double(double)>& bed_elevation_at,
+                               const std::function<double(double)>& width_at) {
   validate(particles);
   const std::size_t point_count = chainage_m.size();
   constexpr double not_a_number = std::numeric_limits<double>::quiet_NaN();
@@ -73,7 +59,7 @@ ProfileFields interpolate_profile(std::span<const double> chainage_m, const Part
   const auto positions = particles.position_m;
   const double largest_support_m =
       positions.empty() ? 0.0
-                        : kernel_support_in_smoothing_lengths *
+                        : kernel_support_factor *
                               *std::max_element(particles.smoothing_length_m.begin(),
                                                 particles.smoothing_length_m.end());
 
@@ -93,7 +79,7 @@ ProfileFields interpolate_profile(std::span<const double> chainage_m, const Part
       const double depth_j = particles.depth_m[j];
       // A particle without positive depth has no defined footprint V/d; it carries no water to interpolate.
       if (!(depth_j > 0.0)) continue;
-      const double kernel = cubic_spline_kernel(x - positions[j], particles.smoothing_length_m[j]);
+      const double kernel = kernel_of.value(x - positions[j], 1.0 / particles.smoothing_length_m[j]);
       if (kernel == 0.0) continue;
       const double weight = particles.volume[j] / depth_j * kernel;
       weight_sum += weight;
@@ -115,6 +101,16 @@ ProfileFields interpolate_profile(std::span<const double> chainage_m, const Part
     fields.wet[i] = 1;
   }
   return fields;
+}
+
+}  // namespace
+
+ProfileFields interpolate_profile(std::span<const double> chainage_m, const ParticleView& particles,
+                                  double dry_depth_m, const std::function<double(double)>& bed_elevation_at,
+                                  const std::function<double(double)>& width_at, KernelType kernel) {
+  return with_kernel(kernel, [&](auto k) {
+    return interpolate_with(k, chainage_m, particles, dry_depth_m, bed_elevation_at, width_at);
+  });
 }
 
 }  // namespace swesph

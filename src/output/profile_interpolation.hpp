@@ -1,20 +1,23 @@
 // SPH interpolation of particle fields onto fixed chainage points, for the profile output.
 //
-// Depth is the solver's own summation evaluated at the point, measured from the bed there (the surface-datum
-// form of wetted_area_summation.hpp), with the particle's footprint V_j/d_j (m, or m^2 for a channel of width B):
+// Depth is the solver's summation evaluated at the point, measured from the bed there (the surface-datum form
+// of wetted_area_summation.hpp), each particle with its own smoothing length (there is no point smoothing
+// length to gather with), with the particle's footprint V_j/d_j (m, or m^2 for a channel of width B):
 //     depth(x)    = sum_j (V_j/d_j) (d_j + z_j - z(x)) W(x - x_j, l_j) / B(x)
 // so that it tapers to zero across a wet/dry front as the exact solutions do (a Shepard-normalised depth would
 // carry the last particle's depth a whole support beyond it: on the dry-bed dam break that tripled the RMS
 // error). The sum is truncated where the particles end, so pass the particles WITH their ghosts (mirrored at
 // walls, extended at open ends): the output then sees the water beyond each end. Velocity is Shepard-normalised:
 //     velocity(x) = sum_j (V_j/d_j) u_j W(x - x_j, l_j) / sum_j (V_j/d_j) W(x - x_j, l_j)
-// W is the 1D cubic spline with support 2l. A point with no particle within support, or with depth below the
+// W is the run's kernel (support 2l). A point with no particle within support, or with depth below the
 // dry threshold, is dry: depth 0, wet 0, and surface, velocity and discharge NaN (written as _FillValue).
 // Bed elevation is always filled; surface = depth + bed; discharge = depth * width * velocity.
 #pragma once
 #include <functional>
 #include <span>
 #include <vector>
+
+#include "scene/scene.hpp"
 
 namespace swesph {
 
@@ -48,6 +51,7 @@ struct ProfileFields {
 // position, or a smoothing length is not positive.
 ProfileFields interpolate_profile(std::span<const double> chainage_m, const ParticleView& particles,
                                   double dry_depth_m, const std::function<double(double)>& bed_elevation_at,
-                                  const std::function<double(double)>& width_at);
+                                  const std::function<double(double)>& width_at,
+                                  KernelType kernel = KernelType::CubicSpline);
 
 }  // namespace swesph

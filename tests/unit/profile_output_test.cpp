@@ -134,6 +134,26 @@ TEST(ProfileInterpolation, TapersToZeroAcrossTheFront) {
   EXPECT_EQ(fields.wet[2], 0);                         // a full support beyond it: dry
 }
 
+// The output sums with the run's kernel: at the edge of a block the Wendland C2 depth is its own half-support sum,
+// 5/(8l) (1 - q/2)^3 (1 + 1.5 q) summed over the particles, not the cubic spline's.
+TEST(ProfileInterpolation, UsesTheRunsKernel) {
+  const double depth_m = 0.25, spacing_m = 0.025;
+  const ParticleColumns particles = uniform_lattice(0.0, 3.0, spacing_m, depth_m, 0.0, 1.0, 1.0);
+  const std::vector<double> chainage{3.0};
+  const ProfileFields fields = interpolate_profile(chainage, particles.view(), 1e-3, [](double) { return 0.0; },
+                                                   [](double) { return 1.0; }, swesph::KernelType::WendlandC2);
+  double wendland_depth_m = 0.0;
+  for (std::size_t j = 0; j < particles.position_m.size(); ++j) {
+    const double q = std::abs(3.0 - particles.position_m[j]) / spacing_m;
+    if (q < 2.0) wendland_depth_m += particles.volume[j] * 5.0 / (8.0 * spacing_m) * std::pow(1.0 - 0.5 * q, 3) *
+                                     (1.0 + 1.5 * q);
+  }
+  EXPECT_NEAR(fields.water_depth_m[0], wendland_depth_m, 1e-12);
+  const ProfileFields cubic = interpolate_profile(chainage, particles.view(), 1e-3, [](double) { return 0.0; },
+                                                  [](double) { return 1.0; });
+  EXPECT_GT(std::abs(cubic.water_depth_m[0] - wendland_depth_m), 1e-4);
+}
+
 TEST(ProfileInterpolation, MarksDryPointsBeyondFront) {
   const double spacing_m = 0.05, smoothing_ratio = 1.0;
   const ParticleColumns particles = uniform_lattice(0.0, 5.0, spacing_m, 0.4, 0.9, 1.0, smoothing_ratio);
