@@ -129,6 +129,12 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
   report.final_volume = sim.ledger().current;
   report.outflow_volume = sim.ledger().outflow;
   report.relative_volume_imbalance = sim.ledger().relative_imbalance();
+  const RunStats& stats = sim.stats();
+  report.min_time_step_s = stats.min_dt_s;
+  report.max_time_step_s = stats.max_dt_s;
+  report.capped_particle_steps = stats.capped_particles;
+  report.unconverged_summations = stats.unconverged_summations;
+  if (report.steps > 0) report.summation_passes_per_step = static_cast<double>(stats.summation_passes) / static_cast<double>(report.steps);
   if (report.steps > 0)
     report.newton_iterations_per_particle_step = static_cast<double>(sim.stats().newton_iterations) /
                                                  (static_cast<double>(report.steps) * static_cast<double>(report.initial_particles));
@@ -145,8 +151,16 @@ std::string format_report(const RunReport& r) {
                               r.initial_particles, r.final_particles, r.steps, r.wall_time_s);
   s += fmt::format("volume: initial {:.10g}, now {:.10g}, out {:.6g}; (now + out - initial)/initial = {:.2e}\n",
                    r.initial_volume, r.final_volume, r.outflow_volume, r.relative_volume_imbalance);
-  s += fmt::format("depth iterations: {:.2f} per particle-step; max |u| {:.3e} m/s\n",
-                   r.newton_iterations_per_particle_step, r.max_speed_m_per_s);
+  s += fmt::format("time step {:.3g} .. {:.3g} s; depth iterations {:.2f} per particle-step, {:.2f} passes per step; "
+                   "max |u| {:.3e} m/s\n",
+                   r.min_time_step_s, r.max_time_step_s, r.newton_iterations_per_particle_step,
+                   r.summation_passes_per_step, r.max_speed_m_per_s);
+  if (r.capped_particle_steps > 0)
+    s += fmt::format("smoothing length at its cap in {} particle-steps (thin fronts)\n", r.capped_particle_steps);
+  if (r.unconverged_summations > 0)
+    s += fmt::format("WARNING: {} depth solves stopped at an iteration cap short of numerics.depth_tolerance; raise "
+                     "numerics.max_depth_iterations or loosen the tolerance\n",
+                     r.unconverged_summations);
   if (r.reference_name.empty())
     s += fmt::format("no analytic solution for this scene; {} records written\n", r.records.size());
   else

@@ -54,6 +54,7 @@ void Simulation::compute_rates() {
   stats_.summation_passes += s.passes;
   stats_.newton_iterations += s.newton_iterations;
   stats_.capped_particles += s.capped_particles;
+  stats_.unconverged_summations += s.unconverged;
   for (Eigen::Index i = 0; i < particles_.wetted_area.size(); ++i)
     particles_.depth_m[i] = section_->depth_m(particles_.wetted_area[i], particles_.position_m[i]);
   refresh_ghost_fields(cloud, particles_);

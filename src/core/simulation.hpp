@@ -39,7 +39,8 @@ struct RunStats {
   long long steps = 0;
   long long newton_iterations = 0;
   long long summation_passes = 0;
-  long long capped_particles = 0;
+  long long capped_particles = 0;      // particle-steps with the smoothing length at its cap
+  long long unconverged_summations = 0;  // depth solves that stopped at an iteration cap
   long long particles_removed = 0;
   double min_dt_s = 0.0, max_dt_s = 0.0;
 };

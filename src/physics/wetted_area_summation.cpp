@@ -31,8 +31,9 @@ void summation_pass(K kernel, ParticleSet& p, const NeighbourCloud& cloud, const
     const double previous_area = p.wetted_area[i] > 0.0 ? p.wetted_area[i] : constant / reference_length[i];
     const double zi = p.bed_elevation_m[i];
     const double width = bed_coupled ? section.top_width_m(p.depth_m[i], xi) : 0.0;
-    double area = previous_area, omega = 1.0, residual = 0.0;
-    for (int it = 0; it < settings.max_iterations; ++it) {
+    double area = previous_area, omega = 1.0;
+    bool converged = false;
+    for (int it = 0; it < settings.max_iterations && !converged; ++it) {
       const double l = std::min(constant / area, l_cap);
       const double inv_l = 1.0 / l;
       hint = range_within(x, xi, kernel_support_factor * l, hint);
@@ -52,18 +53,17 @@ void summation_pass(K kernel, ParticleSet& p, const NeighbourCloud& cloud, const
         area = sum;
         omega = 1.0;
         ++stats.capped_particles;
-        residual = 0.0;
+        converged = true;
         break;
       }
       omega = 1.0 + (l / area) * sum_dl;
       // Newton step on F(A) = A - sum; keep the area positive if Omega misbehaves far from the root.
       double next = area - (area - sum) / (omega > 0.1 ? omega : 1.0);
       next = std::clamp(next, 0.5 * area, 2.0 * area);
-      residual = std::abs(next - area) / area;
+      converged = std::abs(next - area) < accept_step * area;
       area = next;
-      if (residual < accept_step) break;
     }
-    stats.worst_relative_residual = std::max(stats.worst_relative_residual, residual * residual);
+    if (!converged) ++stats.unconverged;
     changed[k] = std::abs(area - previous_area) > settings.relative_tolerance * previous_area;
     p.wetted_area[i] = area;
     p.smoothing_length_m[i] = std::min(constant / area, l_cap);
@@ -79,7 +79,11 @@ SummationStats sum_wetted_area(ParticleSet& p, NeighbourCloud& cloud, const Kern
   SummationStats stats;
   const std::size_t n = p.size();
   std::vector<char> active(n, 1), changed(n, 0);
-  for (int pass = 0; pass < settings.max_iterations; ++pass) {
+  for (int pass = 0;; ++pass) {
+    if (pass == settings.max_passes) {
+      ++stats.unconverged;
+      break;
+    }
     ++stats.passes;
     with_kernel(kernel.type(), [&](auto k) {
       summation_pass(k, p, cloud, section, reference_length, settings, bed_coupled, active, changed, stats);

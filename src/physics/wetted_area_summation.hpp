@@ -29,13 +29,14 @@ inline double surface_datum_mass(double volume_j, double area_j, double width_i,
 struct SummationStats {
   long long newton_iterations = 0;
   long long capped_particles = 0;
-  long long passes = 0;  // Jacobi passes of the bed-coupled summation
-  double worst_relative_residual = 0.0;
+  long long passes = 0;        // Jacobi passes of the bed-coupled summation
+  long long unconverged = 0;   // Newton solves, or pass sequences, that hit their cap short of the tolerance
 };
 
 struct SummationSettings {
   double relative_tolerance = 1e-12;
-  int max_iterations = 50;
+  int max_iterations = 50;  // Newton iterations per particle
+  int max_passes = 200;     // Jacobi passes of the bed-coupled summation (each particle's neighbours re-read)
   // Cap: l <= growth * initial l, per particle. Thin fronts need room (a cap of 8 left the dry-bed
   // front 0.49 m behind at 1 s, paper L2 0.108; 50 gives 0.28 m and 0.008); isolated particles
   // would otherwise grow l without bound.
