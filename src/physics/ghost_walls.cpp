@@ -39,6 +39,11 @@ NeighbourCloud build_neighbour_cloud(const ParticleSet& p, const WallSet& walls)
 
   NeighbourCloud c;
   const std::size_t n = p.size();
+  const std::size_t total = left.size() + n + right.size();
+  c.source.reserve(total);
+  c.position_m.reserve(total);
+  c.velocity_sign.reserve(total);
+  c.volume.reserve(total);
   const auto add = [&](std::size_t s, double position, double sign) {
     c.source.push_back(s);
     c.position_m.push_back(position);

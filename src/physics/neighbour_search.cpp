@@ -6,17 +6,6 @@
 
 namespace swesph {
 
-IndexRange range_within(std::span<const double> x, double centre, double radius, IndexRange hint) {
-  const std::size_t n = x.size();
-  std::size_t lo = std::min(hint.begin, n), hi = std::min(std::max(hint.end, lo), n);
-  while (lo > 0 && centre - x[lo - 1] < radius) --lo;
-  while (lo < n && centre - x[lo] >= radius) ++lo;
-  if (hi < lo) hi = lo;
-  while (hi < n && x[hi] - centre < radius) ++hi;
-  while (hi > lo && x[hi - 1] - centre >= radius) --hi;
-  return {lo, hi};
-}
-
 std::vector<IndexRange> interaction_ranges(std::span<const double> x, std::span<const double> l,
                                            std::size_t first, std::size_t count) {
   const std::size_t n = x.size();

@@ -3,6 +3,7 @@
 // particle's range), which is amortised O(1) per particle: the whole search is O(N), no cells needed.
 // A pair (i, j) interacts when |x_i - x_j| < 2 max(l_i, l_j) (either support covers the other).
 #pragma once
+#include <algorithm>
 #include <span>
 #include <vector>
 
@@ -12,8 +13,18 @@ struct IndexRange {
   std::size_t begin = 0, end = 0;  // [begin, end)
 };
 
-// Entries of the ascending positions with |x_j - x| < radius, walking from hint.
-IndexRange range_within(std::span<const double> positions, double x, double radius, IndexRange hint);
+// Entries of the ascending positions with |x_j - x| < radius, walking from hint. Inline: it runs once per
+// particle and Newton iteration, inside the hottest loops.
+inline IndexRange range_within(std::span<const double> x, double centre, double radius, IndexRange hint) {
+  const std::size_t n = x.size();
+  std::size_t lo = std::min(hint.begin, n), hi = std::min(std::max(hint.end, lo), n);
+  while (lo > 0 && centre - x[lo - 1] < radius) --lo;
+  while (lo < n && centre - x[lo] >= radius) ++lo;
+  if (hi < lo) hi = lo;
+  while (hi < n && x[hi] - centre < radius) ++hi;
+  while (hi > lo && x[hi - 1] - centre >= radius) --hi;
+  return {lo, hi};
+}
 
 // For entries first .. first+count-1, a range holding every j with |x_i - x_j| < 2 max(l_i, l_j).
 // The range may hold a few entries that fail the test; callers test each pair.
