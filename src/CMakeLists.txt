@@ -5,8 +5,14 @@ file(GLOB_RECURSE SWESPH_CORE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/scene/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/reference/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/output/*.cpp)
+# The embedded default scene is the shipped wet dam break case, read in at configure time.
+set(SWESPH_DEFAULT_CASE_FILE ${PROJECT_SOURCE_DIR}/cases/dam_break_wet_0.1.toml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SWESPH_DEFAULT_CASE_FILE})
+file(READ ${SWESPH_DEFAULT_CASE_FILE} SWESPH_DEFAULT_CASE_TEXT)
+configure_file(scene/default_case.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/scene/default_case.hpp @ONLY)
+
 add_library(swesph_core STATIC ${SWESPH_CORE_SOURCES})
-target_include_directories(swesph_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(swesph_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(swesph_core PUBLIC Eigen3::Eigen netCDF::netcdf tomlplusplus::tomlplusplus fmt::fmt
   PRIVATE swesph_warnings)
 target_compile_definitions(swesph_core PUBLIC SWESPH_VERSION="${PROJECT_VERSION}"

@@ -15,54 +15,14 @@
 #include <map>
 #include <sstream>
 
+#include "scene/default_case.hpp"  // generated from cases/dam_break_wet_0.1.toml
 #include "scene/parameter_table.hpp"
 
 namespace swesph {
 namespace {
 
-// Kept identical to cases/dam_break_wet_0.1.toml (a test compares the two).
-constexpr std::string_view kDefaultCaseText = R"toml(# Wet-bed dam break, downstream/upstream depth ratio 0.1.
-#
-# Source: the SPH-SWE source paper's wet-bed dam break (data/DESIGN.md section 4: 200 m frictionless channel, dam at
-# 100 m, 10 m of still water upstream, t = 6 s, 8000 particles, L2 = 0.038); Stoker (1957); SWASHES (Delestre et
-# al. 2013), "dam break on a wet domain without friction".
-# Reference solution (Stoker, g = 9.81 m s-2, t = 6 s): rarefaction head at x = 40.57 m, tail at x = 106.64 m;
-# intermediate state depth 3.96175 m, velocity 7.34077 m/s; shock speed 9.81929 m/s, shock at x = 158.92 m,
-# depth 1.0 m beyond it. The walls at both ends are not reached by t = 6 s.
-
-[scene]
-name = "dam_break_wet_0.1"
-duration = 6.0
-gravity = 9.81
-
-[channel]
-length = 200.0
-section = "unit_width"
-left_boundary = "wall"
-right_boundary = "wall"
-
-[initial]
-type = "dam_break"
-dam_position = 100.0
-upstream_depth = 10.0
-downstream_depth = 1.0
-
-[particles]
-count = 8000
-spacing = "graded"
-smoothing_ratio = 1.0
-kernel = "cubic_spline"
-
-[numerics]
-cfl = 0.6
-
-[viscosity]
-alpha = 1.0
-beta = 0.0
-
-[output]
-times = [6.0]
-)toml";
+// The embedded default scene is cases/dam_break_wet_0.1.toml itself, read in at build time.
+constexpr std::string_view kDefaultCaseText = swesph_default_case_text;
 
 constexpr std::string_view kDefaultSourceName = "<built-in default case>";
 
