@@ -21,6 +21,7 @@
 
 #include "core/scene_run.hpp"
 #include "scene/case_file.hpp"
+#include "support/scratch_directory_test.hpp"
 
 namespace swesph {
 namespace {
@@ -53,32 +54,15 @@ double observed_order(const std::vector<Sample>& samples, double Sample::*error)
   return -sxy / sxx;
 }
 
-class ConvergenceTest : public ::testing::Test {
+class ConvergenceTest : public testing::ScratchDirectoryTest {
  protected:
-  void SetUp() override {
-    const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    output_dir_ = std::filesystem::temp_directory_path() /
-                  ("swesph_convergence_" + std::to_string(::getpid()) + "_" + info->test_suite_name() + "." +
-                   info->name());
-    std::filesystem::create_directories(output_dir_);
-  }
-  void TearDown() override {
-    if (HasFailure()) {
-      std::printf("profiles kept in %s\n", output_dir_.string().c_str());
-      return;
-    }
-    std::error_code ignored;
-    std::filesystem::remove_all(output_dir_, ignored);
-  }
-
   // Runs cases/<stem>.toml at each count and checks the bars on the final record (at final_time_s).
   void check_convergence(const std::string& stem, double final_time_s, double minimum_order) {
     std::vector<Sample> samples;
     std::string reference_name;
     for (const int count : kParticleCounts) {
       SCOPED_TRACE(stem + " at " + std::to_string(count) + " particles");
-      const Scene scene = load_case(std::filesystem::path(SWESPH_CASES_DIR) / (stem + ".toml"),
-                                    {"particles.count=" + std::to_string(count)});
+      const Scene scene = load_shipped_case(stem, {"particles.count=" + std::to_string(count)});
       RunOptions options;
       options.output = output_dir_ / (scene.name + "_" + std::to_string(count) + ".nc");
       options.overwrite = true;
@@ -120,7 +104,6 @@ class ConvergenceTest : public ::testing::Test {
     EXPECT_GT(l1_order, minimum_order);
   }
 
-  std::filesystem::path output_dir_;
 };
 
 class DamBreakWetBed : public ConvergenceTest {};

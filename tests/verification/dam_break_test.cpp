@@ -20,6 +20,7 @@
 
 #include "core/scene_run.hpp"
 #include "scene/case_file.hpp"
+#include "support/scratch_directory_test.hpp"
 
 namespace swesph {
 namespace {
@@ -34,26 +35,10 @@ constexpr double kVolumeTolerance = 1e-12;     // relative, closed channels
 
 // Runs one shipped case (cases/<stem>.toml) with `--set`-style overrides, writing its profile into a directory of
 // its own that is removed when the test passes (kept for inspection when it fails).
-class SceneRunTest : public ::testing::Test {
+class SceneRunTest : public testing::ScratchDirectoryTest {
  protected:
-  void SetUp() override {
-    const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    output_dir_ = std::filesystem::temp_directory_path() /
-                  ("swesph_verification_" + std::to_string(::getpid()) + "_" + info->test_suite_name() + "." +
-                   info->name());
-    std::filesystem::create_directories(output_dir_);
-  }
-  void TearDown() override {
-    if (HasFailure()) {
-      std::cout << "profiles kept in " << output_dir_.string() << "\n";
-      return;
-    }
-    std::error_code ignored;
-    std::filesystem::remove_all(output_dir_, ignored);
-  }
-
   static Scene load(const std::string& stem, const std::vector<std::string>& overrides = {}) {
-    return load_case(std::filesystem::path(SWESPH_CASES_DIR) / (stem + ".toml"), overrides);
+    return load_shipped_case(stem, overrides);
   }
 
   RunReport run(const Scene& scene) {
@@ -65,7 +50,6 @@ class SceneRunTest : public ::testing::Test {
     return report;
   }
 
-  std::filesystem::path output_dir_;
 };
 
 // The last record of a run, which must be at time_s (the final time of a dam-break case).

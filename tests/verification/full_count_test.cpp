@@ -17,6 +17,7 @@
 
 #include "core/scene_run.hpp"
 #include "scene/case_file.hpp"
+#include "support/scratch_directory_test.hpp"
 
 namespace swesph {
 namespace {
@@ -25,30 +26,14 @@ constexpr double kPaperL2WetBed = 0.038;   // data/DESIGN.md section 4, Table 1:
 constexpr double kShockTolerance_m = 0.3;  // the shock bar at t = 6 s
 constexpr int kPaperWetBedParticles = 8000;
 
-class FullCount : public ::testing::Test {
+class FullCount : public testing::ScratchDirectoryTest {
  protected:
-  void SetUp() override {
-    const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    output_dir_ = std::filesystem::temp_directory_path() /
-                  ("swesph_verification_" + std::to_string(::getpid()) + "_" + info->test_suite_name() + "." +
-                   info->name());
-    std::filesystem::create_directories(output_dir_);
-  }
-  void TearDown() override {
-    if (HasFailure()) {
-      std::cout << "profile kept in " << output_dir_.string() << "\n";
-      return;
-    }
-    std::error_code ignored;
-    std::filesystem::remove_all(output_dir_, ignored);
-  }
-
   // Stoker (1957); SWASHES (Delestre et al. 2013), "dam break on a wet domain without friction": 200 m channel, dam
   // at 100 m, d_L = 10 m, t = 6 s. The intermediate state solves
   //   2 (c_L - c_m) = (d_m - d_R) sqrt(g (d_m + d_R) / (2 d_m d_R)),  c = sqrt(g d),  u_m = 2 (c_L - c_m),
   // and the shock runs at S = d_m u_m / (d_m - d_R).
   void check_stoker(const std::string& stem) {
-    const Scene scene = load_case(std::filesystem::path(SWESPH_CASES_DIR) / (stem + ".toml"));
+    const Scene scene = load_shipped_case(stem);
     ASSERT_EQ(scene.particles.count, kPaperWetBedParticles) << "the shipped case is no longer at the paper's count";
     RunOptions options;
     options.output = output_dir_ / (scene.name + ".nc");
@@ -65,7 +50,6 @@ class FullCount : public ::testing::Test {
         << "shock at " << *record.shock_position_m << " m, exact " << *record.exact_shock_position_m << " m";
   }
 
-  std::filesystem::path output_dir_;
 };
 
 // Stoker, d_R/d_L = 0.1: d_m = 3.96175 m, u_m = 7.34077 m/s, S = 9.81929 m/s, shock at 158.916 m at 6 s.
