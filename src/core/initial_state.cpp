@@ -54,7 +54,7 @@ ParticleSet place_particles(const Scene& scene, const CrossSection& section,
     const double x = uniform ? wet_begin + (static_cast<double>(i) + 0.5) * uniform_spacing
                              : (static_cast<double>(k - 1) + fraction) * cell;
     const double area = section.area_m2(target_depth(x), x);
-    // Local spacing (total/n) / A^exponent; the volume is the area over it (exactly total/n for equal volumes).
+    // Local spacing (total/n) / A^exponent; the volume is the area times it (exactly total/n for equal volumes).
     const double spacing = uniform ? uniform_spacing : total / static_cast<double>(n) / std::pow(area, exponent);
     p.position_m[e] = x;
     p.volume[e] = exponent == 1.0 ? total / static_cast<double>(n) : area * spacing;

@@ -42,7 +42,7 @@ Scene lake_over_step(SurfaceGradient form) {
   return s;
 }
 
-// A dam break: upstream_m deep for x < dam_m, downstream_m beyond, equal-volume particles (the default).
+// A dam break: upstream_m deep for x < dam_m, downstream_m beyond, graded spacing (the default).
 Scene dam_break(double length_m, double dam_m, double upstream_m, double downstream_m, int count) {
   Scene s;
   s.name = "rates_dam_break";
@@ -206,9 +206,10 @@ TEST(WettedArea, NewtonConvergesInFewIterations) {
 // more, from scratch with every particle active, on the state a Simulation left must change no area by more than a
 // few tolerances (1e-10 relative; measured 4e-16 at t = 0, 6e-14 at 0.2 s): a dam break over a 1 m step, 4 m deep
 // upstream and 0.2 m on the step, equal volumes, so smoothing lengths differ by 20x across the contact (the next
-// pass re-activates only particles within 4 l_k of a changed particle k, which a 20x longer neighbour can exceed).
+// pass re-activates only the particles with a changed neighbour in their own support, however long it is).
 TEST(WettedArea, BedCoupledSummationIsConverged) {
   Scene s = dam_break(20.0, 10.0, 4.0, 0.2, 1000);
+  s.particles.spacing = ParticleSpacing::EqualVolume;
   s.bed.shape = BedShape::Step;
   s.bed.step_position_m = 10.0;
   s.bed.step_height_m = 1.0;
