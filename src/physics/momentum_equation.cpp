@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "physics/artificial_viscosity.hpp"
 #include "physics/neighbour_search.hpp"
 #include "physics/wetted_area_summation.hpp"
 
@@ -27,9 +28,8 @@ void accelerations(K kernel, ParticleSet& p, const NeighbourCloud& c, const Cros
     spacing[j] = c.volume[j] / area;  // V_j / A_j, the particle's length (m)
   }
   const auto ranges = interaction_ranges(c.position_m, c.smoothing_length_m, c.first_real, c.real_count);
-  const bool viscous = terms.viscosity.has_value();
-  const double alpha = viscous ? terms.viscosity->alpha : 0.0;
-  const double beta = viscous ? terms.viscosity->beta : 0.0;
+  std::optional<MonaghanViscosity> viscosity_model;  // absent table: no viscosity, nothing evaluated
+  if (terms.viscosity) viscosity_model.emplace(*terms.viscosity);
   const SurfaceGradient form = terms.surface_gradient;
 
   for (std::size_t k = 0; k < c.real_count; ++k) {
@@ -61,16 +61,11 @@ void accelerations(K kernel, ParticleSet& p, const NeighbourCloud& c, const Cros
           slope_norm += spacing[j] * (c.position_m[j] - xi) * grad_i;
           break;
       }
-      if (viscous) {
-        const double u_ij = ui - c.velocity_m_per_s[j];
-        if (u_ij * r < 0.0) {
-          const double l_mean = 0.5 * (li + c.smoothing_length_m[j]);
-          const double mu = l_mean * u_ij * r / (r * r + 0.01 * l_mean * l_mean);
-          const double c_mean = 0.5 * (wave_speed[i] + wave_speed[j]);
-          const double area_mean = 0.5 * (c.wetted_area[i] + c.wetted_area[j]);
-          const double pi_ij = (-alpha * c_mean * mu + beta * mu * mu) / area_mean;
-          viscosity += vj * pi_ij * 0.5 * (grad_i + grad_j);
-        }
+      if (viscosity_model) {
+        const double pi_ij = viscosity_model->pair_term(
+            r, ui - c.velocity_m_per_s[j], 0.5 * (li + c.smoothing_length_m[j]), 0.5 * (wave_speed[i] + wave_speed[j]),
+            0.5 * (c.wetted_area[i] + c.wetted_area[j]));
+        viscosity += vj * pi_ij * 0.5 * (grad_i + grad_j);
       }
     }
     // bed_gradient: slope of z; difference: slope of eta; surface_datum: none (in the pressure sum).

@@ -14,9 +14,7 @@
 //   difference: a_i = -g sum_j (V_j/A_j)(eta_j - eta_i) W'_ij / sum_j (V_j/A_j)(x_j - x_i) W'_ij with the
 //     bed-coupled summation, exactly well-balanced but not momentum-conserving: shocks travel at the
 //     wrong speed.
-// Monaghan artificial viscosity, approaching pairs only (u_ij x_ij < 0):
-//   a_i^v = -sum_j V_j Pi_ij Wbar'_ij,  Pi_ij = (-alpha cbar mu_ij + beta mu_ij^2)/Abar,
-//   mu_ij = lbar u_ij x_ij/(x_ij^2 + 0.01 lbar^2), c = sqrt(g d).
+// Plus Monaghan artificial viscosity (artificial_viscosity.hpp), evaluated in the same pair loop.
 #pragma once
 #include <optional>
 
