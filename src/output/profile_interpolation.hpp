@@ -5,8 +5,8 @@
 // length to gather with), with the particle's footprint V_j/d_j (m, or m^2 for a channel of width B):
 //     depth(x)    = sum_j (V_j/d_j) (d_j + z_j - z(x)) W(x - x_j, l_j) / B(x)
 // so that it tapers to zero across a wet/dry front as the exact solutions do (a Shepard-normalised depth would
-// carry the last particle's depth a whole support beyond it: on the dry-bed dam break that tripled the RMS
-// error). The sum is truncated where the particles end, so pass the particles WITH their ghosts (mirrored at
+// carry the last particle's depth a whole support beyond it: 3.7-4.4 times the RMS error on the dry-bed dam
+// break). The sum is truncated where the particles end, so pass the particles WITH their ghosts (mirrored at
 // walls, extended at open ends): the output then sees the water beyond each end. Velocity is Shepard-normalised:
 //     velocity(x) = sum_j (V_j/d_j) u_j W(x - x_j, l_j) / sum_j (V_j/d_j) W(x - x_j, l_j)
 // W is the run's kernel (support 2l). A point with no particle within support, or with depth below the
