@@ -1,10 +1,11 @@
 // swesph: the command line. `swesph run [CASE] [-o OUT.nc] [--set key=value ...]` runs a scene (the
 // embedded default, the wet dam break of ratio 0.1, when no case is given); `swesph check CASE`
-// validates a case without running it; `swesph bench CASE...` times scenes. Exit codes: 0 success, 2 bad input (case file, option, output
-// path), 3 a simulation that went unstable (its diagnosis printed, the records before it kept).
+// validates a case without running it; `swesph bench CASE...` times scenes. Exit codes: 0 success, 2 bad input (case
+// file, option, output path), 3 a simulation that went unstable (its diagnosis printed, the records before it kept).
+#include <fmt/format.h>
+
 #include <CLI/CLI.hpp>
 #include <cstdio>
-#include <fmt/format.h>
 #include <iostream>
 
 #include "core/scene_bench.hpp"
@@ -29,10 +30,10 @@ swesph::Scene load(const std::string& case_path, const std::vector<std::string>&
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{fmt::format(
-      "swesph {}: one-dimensional shallow-water flow in open channels by smoothed particle hydrodynamics.\n"
-      "Case files are TOML; `swesph check --list` prints every key with its unit, default and range.",
-      SWESPH_VERSION)};
+  CLI::App app{
+      fmt::format("swesph {}: one-dimensional shallow-water flow in open channels by smoothed particle hydrodynamics.\n"
+                  "Case files are TOML; `swesph check --list` prints every key with its unit, default and range.",
+                  SWESPH_VERSION)};
   app.require_subcommand(1);
   app.set_version_flag("--version", SWESPH_VERSION);
 
@@ -40,12 +41,14 @@ int main(int argc, char** argv) {
   std::vector<std::string> overrides;
   bool overwrite = false, list = false, markdown = false;
 
-  CLI::App* run = app.add_subcommand("run", "Run a scene and write its netCDF profile file; print a summary "
-                                            "(particles, steps, wall time, volume balance, error norms).");
+  CLI::App* run = app.add_subcommand("run",
+                                     "Run a scene and write its netCDF profile file; print a summary "
+                                     "(particles, steps, wall time, volume balance, error norms).");
   run->add_option("case", case_path, "Case file (TOML). Omitted: the embedded wet dam break, ratio 0.1.");
   run->add_option("-o,--output", output_path, "netCDF profile file to write (default: <scene name>.nc).");
-  run->add_option("--set", overrides, "Override a case key before validation, e.g. --set particles.count=2000 "
-                                      "(the value is TOML; repeatable).");
+  run->add_option("--set", overrides,
+                  "Override a case key before validation, e.g. --set particles.count=2000 "
+                  "(the value is TOML; repeatable).");
   run->add_flag("--overwrite", overwrite, "Replace the output file if it exists.");
 
   CLI::App* check = app.add_subcommand("check", "Validate a case file without running it.");
@@ -56,8 +59,9 @@ int main(int argc, char** argv) {
 
   std::vector<std::string> bench_paths;
   int runs = 3;
-  CLI::App* bench = app.add_subcommand("bench", "Time whole scenes (median of several runs) and print a Markdown "
-                                                "table of wall time, particle-steps per second and error norms.");
+  CLI::App* bench = app.add_subcommand("bench",
+                                       "Time whole scenes (median of several runs) and print a Markdown "
+                                       "table of wall time, particle-steps per second and error norms.");
   bench->add_option("cases", bench_paths, "Case files (TOML).")->required();
   bench->add_option("--runs", runs, "Runs per case (the median is reported).")->check(CLI::Range(1, 100));
   bench->add_option("--set", overrides, "Override a key in every case, as for run.");

@@ -5,7 +5,8 @@
 
 namespace swesph {
 
-template <class F> void ParticleSet::for_each_column(F&& f) {
+template <class F>
+void ParticleSet::for_each_column(F&& f) {
   for (Eigen::ArrayXd* c : {&position_m, &velocity_m_per_s, &volume, &wetted_area, &depth_m, &smoothing_length_m,
                             &smoothing_constant, &grad_h_omega, &bed_elevation_m, &acceleration_m_per_s2})
     f(*c);
@@ -45,7 +46,8 @@ void ParticleSet::reorder(std::span<const std::size_t> permutation) {
   const auto n = static_cast<Eigen::Index>(permutation.size());
   for_each_column([&](Eigen::ArrayXd& c) {
     Eigen::ArrayXd out(n);
-    for (Eigen::Index k = 0; k < n; ++k) out[k] = c[static_cast<Eigen::Index>(permutation[static_cast<std::size_t>(k)])];
+    for (Eigen::Index k = 0; k < n; ++k)
+      out[k] = c[static_cast<Eigen::Index>(permutation[static_cast<std::size_t>(k)])];
     c = std::move(out);
   });
 }
@@ -53,7 +55,8 @@ void ParticleSet::reorder(std::span<const std::size_t> permutation) {
 void ParticleSet::sort_by_position() {
   const std::size_t n = size();
   bool sorted = true;
-  for (std::size_t i = 1; i < n && sorted; ++i) sorted = position_m[static_cast<Eigen::Index>(i - 1)] <= position_m[static_cast<Eigen::Index>(i)];
+  for (std::size_t i = 1; i < n && sorted; ++i)
+    sorted = position_m[static_cast<Eigen::Index>(i - 1)] <= position_m[static_cast<Eigen::Index>(i)];
   if (sorted) return;
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), 0);

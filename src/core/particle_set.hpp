@@ -34,7 +34,8 @@ class ParticleSet {
   void sort_by_position();
 
  private:
-  template <class F> void for_each_column(F&& f);
+  template <class F>
+  void for_each_column(F&& f);
   std::map<std::string, Eigen::ArrayXd> extra_;
 };
 

@@ -1,7 +1,8 @@
 #include "core/scene_bench.hpp"
 
-#include <algorithm>
 #include <fmt/format.h>
+
+#include <algorithm>
 #include <fstream>
 #include <stdexcept>
 #include <thread>
@@ -26,7 +27,9 @@ std::string bench_cases(const std::vector<std::filesystem::path>& cases, const B
   const std::filesystem::path scratch = std::filesystem::temp_directory_path() / "swesph-bench";
   std::filesystem::create_directories(scratch);
   std::string table = fmt::format("machine: {}; median of {} runs\n\n", machine_description(), options.runs);
-  table += "| case | particles | steps | wall time (s) | particle-steps/s | paper L2 depth at particles (grid) | shock / front error (m) | volume imbalance |\n";
+  table +=
+      "| case | particles | steps | wall time (s) | particle-steps/s | paper L2 depth at particles (grid) | shock / "
+      "front error (m) | volume imbalance |\n";
   table += "|---|---|---|---|---|---|---|---|\n";
   for (const auto& path : cases) {
     const Scene scene = load_case(path, options.overrides);
@@ -35,22 +38,26 @@ std::string bench_cases(const std::vector<std::filesystem::path>& cases, const B
     for (int run = 0; run < options.runs; ++run) {
       last = run_scene(scene, {scratch / (scene.name + ".nc"), true});
       wall.push_back(last.wall_time_s);
-      if (last.failure) throw std::runtime_error(fmt::format("{}: run {} failed: {}", path.string(), run + 1, *last.failure));
+      if (last.failure)
+        throw std::runtime_error(fmt::format("{}: run {} failed: {}", path.string(), run + 1, *last.failure));
     }
     std::sort(wall.begin(), wall.end());
     const double median = wall[wall.size() / 2];
     std::string norms, positions;
     for (const RecordReport& r : last.records) {
       if (!r.at_particles) continue;
-      norms += fmt::format("{}{:g} s: {:.4f} ({:.4f})", norms.empty() ? "" : "; ", r.time_s, r.at_particles->paper_l2_depth,
-                           r.on_grid->paper_l2_depth);
+      norms += fmt::format("{}{:g} s: {:.4f} ({:.4f})", norms.empty() ? "" : "; ", r.time_s,
+                           r.at_particles->paper_l2_depth, r.on_grid->paper_l2_depth);
       if (r.shock_position_m)
-        positions += fmt::format("{}{:+.4f}", positions.empty() ? "" : "; ", *r.shock_position_m - *r.exact_shock_position_m);
+        positions +=
+            fmt::format("{}{:+.4f}", positions.empty() ? "" : "; ", *r.shock_position_m - *r.exact_shock_position_m);
       if (r.front_position_m)
-        positions += fmt::format("{}{:+.3f}", positions.empty() ? "" : "; ", *r.front_position_m - *r.exact_front_position_m);
+        positions +=
+            fmt::format("{}{:+.3f}", positions.empty() ? "" : "; ", *r.front_position_m - *r.exact_front_position_m);
     }
     if (last.still_water)
-      norms = fmt::format("surface change {:.1e} m, max \\|u\\| {:.1e} m/s", last.max_surface_change_m, last.max_speed_m_per_s);
+      norms = fmt::format("surface change {:.1e} m, max \\|u\\| {:.1e} m/s", last.max_surface_change_m,
+                          last.max_speed_m_per_s);
     const double particle_steps = static_cast<double>(last.steps) * static_cast<double>(last.initial_particles);
     table += fmt::format("| {} | {} | {} | {:.3f} | {:.3g} | {} | {} | {:.1e} |\n", scene.name, last.initial_particles,
                          last.steps, median, particle_steps / median, norms.empty() ? "-" : norms,

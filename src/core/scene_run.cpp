@@ -1,8 +1,9 @@
 #include "core/scene_run.hpp"
 
+#include <fmt/format.h>
+
 #include <chrono>
 #include <cmath>
-#include <fmt/format.h>
 
 #include "core/simulation.hpp"
 #include "output/profile_interpolation.hpp"
@@ -19,8 +20,8 @@ struct CloudColumns {
   NeighbourCloud cloud;
   std::vector<double> depth_m;
   ParticleView view() const {
-    return {cloud.position_m, cloud.volume, depth_m, cloud.smoothing_length_m, cloud.velocity_m_per_s,
-            cloud.bed_elevation_m};
+    return {cloud.position_m,         cloud.volume,           depth_m,
+            cloud.smoothing_length_m, cloud.velocity_m_per_s, cloud.bed_elevation_m};
   }
 };
 
@@ -43,8 +44,9 @@ RecordReport compare(const Simulation& sim, const SceneReference& ref, const Sce
   r.at_particles = compute_error_norms(span_of(p.position_m), span_of(p.depth_m), span_of(p.velocity_m_per_s),
                                        *ref.solution, r.time_s, dry, g);
   if (alternative.solution)
-    r.alternative_at_particles = compute_error_norms(span_of(p.position_m), span_of(p.depth_m),
-                                                     span_of(p.velocity_m_per_s), *alternative.solution, r.time_s, dry, g);
+    r.alternative_at_particles =
+        compute_error_norms(span_of(p.position_m), span_of(p.depth_m), span_of(p.velocity_m_per_s),
+                            *alternative.solution, r.time_s, dry, g);
   std::vector<double> grid_velocity = grid.velocity_m_per_s;  // dry nodes: NaN in the file, 0 in the norm
   for (double& u : grid_velocity)
     if (std::isnan(u)) u = 0.0;
@@ -74,7 +76,8 @@ std::vector<double> output_chainage(const Scene& scene, double finest_particle_s
   const double spacing = scene.output.grid_spacing_m > 0.0 ? scene.output.grid_spacing_m : finest_particle_spacing_m;
   const auto intervals = static_cast<std::size_t>(std::ceil(length / spacing - 1e-9));
   std::vector<double> chainage(intervals + 1);
-  for (std::size_t k = 0; k <= intervals; ++k) chainage[k] = length * static_cast<double>(k) / static_cast<double>(intervals);
+  for (std::size_t k = 0; k <= intervals; ++k)
+    chainage[k] = length * static_cast<double>(k) / static_cast<double>(intervals);
   return chainage;
 }
 
@@ -100,8 +103,7 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
   report.grid_points = chainage.size();
   const Eigen::ArrayXd initial_surface = p0.depth_m + p0.bed_elevation_m;
 
-  ProfileWriter writer(options.output, chainage,
-                       {"", scene.source_file, scene.name, ""}, options.overwrite);
+  ProfileWriter writer(options.output, chainage, {"", scene.source_file, scene.name, ""}, options.overwrite);
   const auto bed = [&sim](double x) { return sim.bathymetry().elevation_m(x); };
   // The width at the bed: unit-width and rectangular sections have one width at every depth (a section
   // whose width varies with depth will need the local depth here).
@@ -134,10 +136,12 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
   report.max_time_step_s = stats.max_dt_s;
   report.capped_particle_steps = stats.capped_particles;
   report.unconverged_summations = stats.unconverged_summations;
-  if (report.steps > 0) report.summation_passes_per_step = static_cast<double>(stats.summation_passes) / static_cast<double>(report.steps);
   if (report.steps > 0)
-    report.newton_iterations_per_particle_step = static_cast<double>(sim.stats().newton_iterations) /
-                                                 (static_cast<double>(report.steps) * static_cast<double>(report.initial_particles));
+    report.summation_passes_per_step = static_cast<double>(stats.summation_passes) / static_cast<double>(report.steps);
+  if (report.steps > 0)
+    report.newton_iterations_per_particle_step =
+        static_cast<double>(sim.stats().newton_iterations) /
+        (static_cast<double>(report.steps) * static_cast<double>(report.initial_particles));
   report.max_speed_m_per_s = p.velocity_m_per_s.abs().maxCoeff();
   report.still_water = scene.initial.type == InitialStateType::LakeAtRest;
   if (p.size() == static_cast<std::size_t>(initial_surface.size()))
@@ -151,16 +155,18 @@ std::string format_report(const RunReport& r) {
                               r.initial_particles, r.final_particles, r.steps, r.wall_time_s);
   s += fmt::format("volume: initial {:.10g}, now {:.10g}, out {:.6g}; (now + out - initial)/initial = {:.2e}\n",
                    r.initial_volume, r.final_volume, r.outflow_volume, r.relative_volume_imbalance);
-  s += fmt::format("time step {:.3g} .. {:.3g} s; depth iterations {:.2f} per particle-step, {:.2f} passes per step; "
-                   "max |u| {:.3e} m/s\n",
-                   r.min_time_step_s, r.max_time_step_s, r.newton_iterations_per_particle_step,
-                   r.summation_passes_per_step, r.max_speed_m_per_s);
+  s += fmt::format(
+      "time step {:.3g} .. {:.3g} s; depth iterations {:.2f} per particle-step, {:.2f} passes per step; "
+      "max |u| {:.3e} m/s\n",
+      r.min_time_step_s, r.max_time_step_s, r.newton_iterations_per_particle_step, r.summation_passes_per_step,
+      r.max_speed_m_per_s);
   if (r.capped_particle_steps > 0)
     s += fmt::format("smoothing length at its cap in {} particle-steps (thin fronts)\n", r.capped_particle_steps);
   if (r.unconverged_summations > 0)
-    s += fmt::format("WARNING: {} depth solves stopped at an iteration cap short of numerics.depth_tolerance; raise "
-                     "numerics.max_depth_iterations or loosen the tolerance\n",
-                     r.unconverged_summations);
+    s += fmt::format(
+        "WARNING: {} depth solves stopped at an iteration cap short of numerics.depth_tolerance; raise "
+        "numerics.max_depth_iterations or loosen the tolerance\n",
+        r.unconverged_summations);
   if (r.reference_name.empty())
     s += fmt::format("no analytic solution for this scene; {} records written\n", r.records.size());
   else
@@ -172,8 +178,10 @@ std::string format_report(const RunReport& r) {
       continue;
     }
     const auto line = [](const char* where, const ErrorNorms& n) {
-      return fmt::format("    {:9}: paper L2 depth {:.4f} velocity {:.4f} | RMS depth {:.3e} m | Linf depth {:.3e} m ({} wet points)\n",
-                         where, n.paper_l2_depth, n.paper_l2_velocity, n.rms_depth_m, n.linf_depth_m, n.wet_points);
+      return fmt::format(
+          "    {:9}: paper L2 depth {:.4f} velocity {:.4f} | RMS depth {:.3e} m | Linf depth {:.3e} m ({} wet "
+          "points)\n",
+          where, n.paper_l2_depth, n.paper_l2_velocity, n.rms_depth_m, n.linf_depth_m, n.wet_points);
     };
     s += fmt::format("  t = {:g} s\n", rec.time_s) + line("particles", *rec.at_particles) + line("grid", *rec.on_grid);
     if (rec.alternative_at_particles)
@@ -186,8 +194,7 @@ std::string format_report(const RunReport& r) {
       s += fmt::format("    front at {:.4f} m, exact {:.4f} m, error {:+.4f} m\n", *rec.front_position_m,
                        *rec.exact_front_position_m, *rec.front_position_m - *rec.exact_front_position_m);
   }
-  if (r.still_water)
-    s += fmt::format("max |surface - initial surface| {:.3e} m\n", r.max_surface_change_m);
+  if (r.still_water) s += fmt::format("max |surface - initial surface| {:.3e} m\n", r.max_surface_change_m);
   s += fmt::format("output: {}\n", r.output.string());
   if (r.failure) s += "FAILED: " + *r.failure + "\n";
   return s;

@@ -14,7 +14,7 @@ namespace swesph {
 
 struct RecordReport {
   double time_s = 0.0;
-  std::optional<ErrorNorms> at_particles, on_grid;  // absent: no reference valid at this time
+  std::optional<ErrorNorms> at_particles, on_grid;     // absent: no reference valid at this time
   std::optional<ErrorNorms> alternative_at_particles;  // step dam break: against the momentum closure
   std::optional<double> shock_position_m, exact_shock_position_m;
   std::optional<double> front_position_m, exact_front_position_m;
@@ -29,7 +29,7 @@ struct RunReport {
   double newton_iterations_per_particle_step = 0.0, summation_passes_per_step = 0.0;
   double min_time_step_s = 0.0, max_time_step_s = 0.0;
   long long capped_particle_steps = 0, unconverged_summations = 0;
-  bool still_water = false;  // a lake at rest: max_surface_change_m is its error
+  bool still_water = false;                                    // a lake at rest: max_surface_change_m is its error
   double max_surface_change_m = 0.0, max_speed_m_per_s = 0.0;  // over the final particles
   std::vector<RecordReport> records;
   std::filesystem::path output;

@@ -1,7 +1,8 @@
 #include "core/simulation.hpp"
 
-#include <cmath>
 #include <fmt/format.h>
+
+#include <cmath>
 
 #include "core/initial_state.hpp"
 #include "physics/ghost_walls.hpp"
@@ -46,8 +47,8 @@ void Simulation::compute_rates() {
   NeighbourCloud cloud = build_neighbour_cloud(particles_, walls());
   // The surface-datum and difference forms need the depth of a flat surface to be exact: the
   // bed-coupled summation (wetted_area_summation.hpp). The bed-gradient form is the textbook plain sum.
-  const bool bed_coupled = scene_.numerics.surface_gradient != SurfaceGradient::BedGradient &&
-                           scene_.bed.shape != BedShape::Flat;
+  const bool bed_coupled =
+      scene_.numerics.surface_gradient != SurfaceGradient::BedGradient && scene_.bed.shape != BedShape::Flat;
   if (bed_coupled) refresh_ghost_fields(cloud, particles_);  // the previous areas start the iteration
   const SummationStats s = sum_wetted_area(particles_, cloud, kernel_, *section_,
                                            particles_.column("reference_length_m"), summation_, bed_coupled);
@@ -79,7 +80,8 @@ Eigen::Index Simulation::time_step_limiting_particle() const {
 
 double Simulation::stable_time_step_s() const {
   const Eigen::Index i = time_step_limiting_particle();
-  const double speed = std::sqrt(scene_.gravity_m_per_s2 * particles_.depth_m[i]) + std::abs(particles_.velocity_m_per_s[i]);
+  const double speed =
+      std::sqrt(scene_.gravity_m_per_s2 * particles_.depth_m[i]) + std::abs(particles_.velocity_m_per_s[i]);
   return scene_.numerics.cfl * particles_.smoothing_length_m[i] / speed;
 }
 
@@ -91,7 +93,8 @@ void Simulation::step(double dt) {
   };
   kick();
   p.position_m += dt * p.velocity_m_per_s;
-  for (Eigen::Index i = 0; i < p.position_m.size(); ++i) p.bed_elevation_m[i] = bathymetry_.elevation_m(p.position_m[i]);
+  for (Eigen::Index i = 0; i < p.position_m.size(); ++i)
+    p.bed_elevation_m[i] = bathymetry_.elevation_m(p.position_m[i]);
   remove_outflow();
   p.sort_by_position();
   compute_rates();
@@ -117,7 +120,8 @@ void Simulation::remove_outflow() {
     }
   }
   if (any) particles_.erase(leaving);
-  if (particles_.size() == 0) throw InstabilityError(fmt::format("t = {:.6g} s: every particle has left the channel", time_s_));
+  if (particles_.size() == 0)
+    throw InstabilityError(fmt::format("t = {:.6g} s: every particle has left the channel", time_s_));
 }
 
 void Simulation::check_state() const {
@@ -157,8 +161,10 @@ void Simulation::advance_to(double end_time_s, const std::function<void(const Si
           time_s_, stats_.steps, dt, i, p.position_m[i], p.smoothing_length_m[i], p.depth_m[i], p.velocity_m_per_s[i]));
     }
     // Land on end_time_s exactly; avoid a sliver of a step just before it.
-    if (time_s_ + dt > end_time_s - tiny) dt = end_time_s - time_s_;
-    else if (time_s_ + 1.5 * dt > end_time_s) dt = 0.5 * (end_time_s - time_s_);
+    if (time_s_ + dt > end_time_s - tiny)
+      dt = end_time_s - time_s_;
+    else if (time_s_ + 1.5 * dt > end_time_s)
+      dt = 0.5 * (end_time_s - time_s_);
     step(dt);
     ledger_.current = total_volume();
     check_state();

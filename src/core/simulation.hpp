@@ -29,8 +29,8 @@ class InstabilityError : public std::runtime_error {
 };
 
 struct VolumeLedger {
-  double initial = 0.0;   // m^3 (m^2 per unit width)
-  double outflow = 0.0;   // left through open ends
+  double initial = 0.0;  // m^3 (m^2 per unit width)
+  double outflow = 0.0;  // left through open ends
   double current = 0.0;
   double relative_imbalance() const { return (current + outflow - initial) / initial; }
 };
@@ -39,7 +39,7 @@ struct RunStats {
   long long steps = 0;
   long long newton_iterations = 0;
   long long summation_passes = 0;
-  long long capped_particles = 0;      // particle-steps with the smoothing length at its cap
+  long long capped_particles = 0;        // particle-steps with the smoothing length at its cap
   long long unconverged_summations = 0;  // depth solves that stopped at an iteration cap
   long long particles_removed = 0;
   double min_dt_s = 0.0, max_dt_s = 0.0;

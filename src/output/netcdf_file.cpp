@@ -2,9 +2,8 @@
 // the variable and nc_strerror's reason, so a user can tell a full disk from a bad path from a writer bug.
 #include "output/netcdf_file.hpp"
 
-#include <netcdf.h>
-
 #include <fmt/format.h>
+#include <netcdf.h>
 
 #include <functional>
 #include <numeric>
@@ -129,9 +128,7 @@ void NetcdfFile::define_fill_value(VariableId variable, signed char fill_value) 
         "defining its _FillValue");
 }
 
-void NetcdfFile::end_definitions() {
-  check(nc_enddef(ncid_), global_attributes, "leaving define mode");
-}
+void NetcdfFile::end_definitions() { check(nc_enddef(ncid_), global_attributes, "leaving define mode"); }
 
 void NetcdfFile::put_attribute(VariableId variable, std::string_view name, std::string_view text) {
   check(nc_put_att_text(ncid_, variable.value, std::string(name).c_str(), text.size(), text.data()), variable,
@@ -139,20 +136,17 @@ void NetcdfFile::put_attribute(VariableId variable, std::string_view name, std::
 }
 
 void NetcdfFile::put_attribute(VariableId variable, std::string_view name, std::span<const double> values) {
-  check(nc_put_att_double(ncid_, variable.value, std::string(name).c_str(), NC_DOUBLE, values.size(),
-                          values.data()),
+  check(nc_put_att_double(ncid_, variable.value, std::string(name).c_str(), NC_DOUBLE, values.size(), values.data()),
         variable, fmt::format("writing attribute '{}'", name));
 }
 
 void NetcdfFile::put_attribute(VariableId variable, std::string_view name, std::span<const float> values) {
-  check(nc_put_att_float(ncid_, variable.value, std::string(name).c_str(), NC_FLOAT, values.size(),
-                         values.data()),
+  check(nc_put_att_float(ncid_, variable.value, std::string(name).c_str(), NC_FLOAT, values.size(), values.data()),
         variable, fmt::format("writing attribute '{}'", name));
 }
 
 void NetcdfFile::put_attribute(VariableId variable, std::string_view name, std::span<const signed char> values) {
-  check(nc_put_att_schar(ncid_, variable.value, std::string(name).c_str(), NC_BYTE, values.size(),
-                         values.data()),
+  check(nc_put_att_schar(ncid_, variable.value, std::string(name).c_str(), NC_BYTE, values.size(), values.data()),
         variable, fmt::format("writing attribute '{}'", name));
 }
 
@@ -177,15 +171,14 @@ void NetcdfFile::check_slice_size(VariableId variable, std::span<const std::size
   // as count describes: a mismatch would read past the caller's buffers, so refuse it here.
   int dimension_count = 0;
   check(nc_inq_varndims(ncid_, variable.value, &dimension_count), variable, "querying its dimensions");
-  const std::size_t expected_values =
-      std::accumulate(count.begin(), count.end(), std::size_t{1}, std::multiplies<>());
+  const std::size_t expected_values = std::accumulate(count.begin(), count.end(), std::size_t{1}, std::multiplies<>());
   if (start.size() != static_cast<std::size_t>(dimension_count) || count.size() != start.size() ||
       expected_values != value_count) {
-    throw OutputError(fmt::format(
-        "writer bug in file '{}', variable '{}': slice of rank {}/{} with {} values given for a rank-{} "
-        "variable and {} values expected",
-        path_.string(), describe_variable(ncid_, variable), start.size(), count.size(), value_count,
-        dimension_count, expected_values));
+    throw OutputError(
+        fmt::format("writer bug in file '{}', variable '{}': slice of rank {}/{} with {} values given for a rank-{} "
+                    "variable and {} values expected",
+                    path_.string(), describe_variable(ncid_, variable), start.size(), count.size(), value_count,
+                    dimension_count, expected_values));
   }
 }
 
@@ -207,23 +200,21 @@ void NetcdfFile::put_values(VariableId variable, std::span<const signed char> va
   check(nc_put_var_schar(ncid_, variable.value, values.data()), variable, "writing its values");
 }
 
-void NetcdfFile::put_slice(VariableId variable, std::span<const std::size_t> start,
-                           std::span<const std::size_t> count, std::span<const double> values) {
+void NetcdfFile::put_slice(VariableId variable, std::span<const std::size_t> start, std::span<const std::size_t> count,
+                           std::span<const double> values) {
   check_slice_size(variable, start, count, values.size());
   check(nc_put_vara_double(ncid_, variable.value, start.data(), count.data(), values.data()), variable,
         "writing a slice");
 }
 
-void NetcdfFile::put_slice(VariableId variable, std::span<const std::size_t> start,
-                           std::span<const std::size_t> count, std::span<const signed char> values) {
+void NetcdfFile::put_slice(VariableId variable, std::span<const std::size_t> start, std::span<const std::size_t> count,
+                           std::span<const signed char> values) {
   check_slice_size(variable, start, count, values.size());
   check(nc_put_vara_schar(ncid_, variable.value, start.data(), count.data(), values.data()), variable,
         "writing a slice");
 }
 
-void NetcdfFile::sync() {
-  check(nc_sync(ncid_), global_attributes, "syncing to disk");
-}
+void NetcdfFile::sync() { check(nc_sync(ncid_), global_attributes, "syncing to disk"); }
 
 void NetcdfFile::close() {
   if (ncid_ < 0) return;
@@ -243,8 +234,7 @@ std::size_t NetcdfFile::dimension_length(DimensionId dimension) const {
   std::size_t length = 0;
   const int status = nc_inq_dimlen(ncid_, dimension.value, &length);
   if (status != NC_NOERR) {
-    throw_output_error(path_, "(none)", fmt::format("querying the length of dimension id {}", dimension.value),
-                       status);
+    throw_output_error(path_, "(none)", fmt::format("querying the length of dimension id {}", dimension.value), status);
   }
   return length;
 }

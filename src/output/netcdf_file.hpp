@@ -91,7 +91,7 @@ class NetcdfFile {
   void close();
 
   // --- queries ---
-  VariableId variable(std::string_view name) const;   // throws OutputError if absent
+  VariableId variable(std::string_view name) const;  // throws OutputError if absent
   std::size_t dimension_length(DimensionId dimension) const;
   bool is_open() const { return ncid_ >= 0; }
   int ncid() const { return ncid_; }  // for calls the wrapper does not cover yet
@@ -101,8 +101,8 @@ class NetcdfFile {
   NetcdfFile(std::filesystem::path path, int ncid) : path_(std::move(path)), ncid_(ncid) {}
   // Throws OutputError if status is not NC_NOERR.
   void check(int status, VariableId variable, std::string_view action) const;
-  void check_slice_size(VariableId variable, std::span<const std::size_t> start,
-                        std::span<const std::size_t> count, std::size_t value_count) const;
+  void check_slice_size(VariableId variable, std::span<const std::size_t> start, std::span<const std::size_t> count,
+                        std::size_t value_count) const;
   std::size_t variable_size(VariableId variable) const;
 
   std::filesystem::path path_;

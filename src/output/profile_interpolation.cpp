@@ -33,8 +33,8 @@ void validate(const ParticleView& particles) {
   }
   for (std::size_t j = 0; j < count; ++j) {
     if (!(particles.smoothing_length_m[j] > 0.0)) {
-      throw std::invalid_argument("interpolate_profile: particle " + std::to_string(j) + " at x = " +
-                                  std::to_string(particles.position_m[j]) + " m has smoothing length " +
+      throw std::invalid_argument("interpolate_profile: particle " + std::to_string(j) +
+                                  " at x = " + std::to_string(particles.position_m[j]) + " m has smoothing length " +
                                   std::to_string(particles.smoothing_length_m[j]) + " m (must be > 0)");
     }
   }
@@ -57,11 +57,10 @@ ProfileFields interpolate_with(K kernel_of, std::span<const double> chainage_m, 
   fields.wet.assign(point_count, 0);
 
   const auto positions = particles.position_m;
-  const double largest_support_m =
-      positions.empty() ? 0.0
-                        : kernel_support_factor *
-                              *std::max_element(particles.smoothing_length_m.begin(),
-                                                particles.smoothing_length_m.end());
+  const double largest_support_m = positions.empty()
+                                       ? 0.0
+                                       : kernel_support_factor * *std::max_element(particles.smoothing_length_m.begin(),
+                                                                                   particles.smoothing_length_m.end());
 
   for (std::size_t i = 0; i < point_count; ++i) {
     const double x = chainage_m[i];
@@ -71,8 +70,8 @@ ProfileFields interpolate_with(K kernel_of, std::span<const double> chainage_m, 
     const auto first = std::lower_bound(positions.begin(), positions.end(), x - largest_support_m);
     const auto last = std::upper_bound(first, positions.end(), x + largest_support_m);
 
-    double weight_sum = 0.0;           // sum_j (V_j/d_j) W, dimensionless (times width for m^3 volumes)
-    double surface_sum = 0.0;          // sum_j (V_j/d_j) (d_j + z_j) W, z_j = 0 when no beds are given
+    double weight_sum = 0.0;   // sum_j (V_j/d_j) W, dimensionless (times width for m^3 volumes)
+    double surface_sum = 0.0;  // sum_j (V_j/d_j) (d_j + z_j) W, z_j = 0 when no beds are given
     double weighted_velocity_sum = 0.0;
     for (auto it = first; it != last; ++it) {
       const auto j = static_cast<std::size_t>(it - positions.begin());
@@ -105,8 +104,8 @@ ProfileFields interpolate_with(K kernel_of, std::span<const double> chainage_m, 
 
 }  // namespace
 
-ProfileFields interpolate_profile(std::span<const double> chainage_m, const ParticleView& particles,
-                                  double dry_depth_m, const std::function<double(double)>& bed_elevation_at,
+ProfileFields interpolate_profile(std::span<const double> chainage_m, const ParticleView& particles, double dry_depth_m,
+                                  const std::function<double(double)>& bed_elevation_at,
                                   const std::function<double(double)>& width_at, KernelType kernel) {
   return with_kernel(kernel, [&](auto k) {
     return interpolate_with(k, chainage_m, particles, dry_depth_m, bed_elevation_at, width_at);

@@ -25,10 +25,10 @@ namespace swesph {
 // particles are sorted by position (the neighbour search is a binary search).
 struct ParticleView {
   std::span<const double> position_m;
-  std::span<const double> volume;              // m^3 (channel of width B), or m^2 per unit width
+  std::span<const double> volume;  // m^3 (channel of width B), or m^2 per unit width
   std::span<const double> depth_m;
   std::span<const double> smoothing_length_m;
-  std::span<const double> velocity_m_per_s;    // positive downstream (increasing chainage)
+  std::span<const double> velocity_m_per_s;  // positive downstream (increasing chainage)
   // Bed elevation at each particle (m). When given, the water SURFACE d_j + z_j is interpolated and the
   // depth at a point is that surface minus the bed there: the surface is smooth where the bed steps.
   std::span<const double> bed_elevation_m = {};
@@ -49,8 +49,8 @@ struct ProfileFields {
 // unit width) at a chainage. Cost O(points log particles + points * neighbours).
 // Throws std::invalid_argument if the particle columns differ in length, the particles are not sorted by
 // position, or a smoothing length is not positive.
-ProfileFields interpolate_profile(std::span<const double> chainage_m, const ParticleView& particles,
-                                  double dry_depth_m, const std::function<double(double)>& bed_elevation_at,
+ProfileFields interpolate_profile(std::span<const double> chainage_m, const ParticleView& particles, double dry_depth_m,
+                                  const std::function<double(double)>& bed_elevation_at,
                                   const std::function<double(double)>& width_at,
                                   KernelType kernel = KernelType::CubicSpline);
 

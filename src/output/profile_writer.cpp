@@ -3,10 +3,9 @@
 // 0.1 mm of a 1000 m surface elevation, and halve the file against double.
 #include "output/profile_writer.hpp"
 
-#include <netcdf.h>
-
 #include <fmt/chrono.h>
 #include <fmt/format.h>
+#include <netcdf.h>
 
 #include <array>
 #include <chrono>
@@ -55,8 +54,7 @@ const std::array<RecordField, 4> record_fields{{
 }};
 
 // Checks the arguments before anything touches the disk, so a rejected call leaves no half-written file.
-NetcdfFile create_profile_file(const std::filesystem::path& path, std::span<const double> chainage_m,
-                               bool overwrite) {
+NetcdfFile create_profile_file(const std::filesystem::path& path, std::span<const double> chainage_m, bool overwrite) {
   if (chainage_m.empty()) {
     throw OutputError(fmt::format("profile file '{}': no chainage points to write", path.string()));
   }
@@ -73,12 +71,10 @@ NetcdfFile create_profile_file(const std::filesystem::path& path, std::span<cons
   const bool exists = std::filesystem::exists(std::filesystem::symlink_status(path, error));
   if (exists && !overwrite) {
     throw OutputError(fmt::format(
-        "output file '{}' already exists; pass --overwrite to replace it, or choose another -o path",
-        path.string()));
+        "output file '{}' already exists; pass --overwrite to replace it, or choose another -o path", path.string()));
   }
   // Even when not overwriting, NC_NOCLOBBER keeps a file created between the check and the create intact.
-  return NetcdfFile::create(path, overwrite ? NetcdfFile::CreateMode::Overwrite
-                                            : NetcdfFile::CreateMode::FailIfExists);
+  return NetcdfFile::create(path, overwrite ? NetcdfFile::CreateMode::Overwrite : NetcdfFile::CreateMode::FailIfExists);
 }
 
 std::string utc_timestamp_now() {
@@ -177,11 +173,10 @@ void ProfileWriter::define_global_attributes(const Metadata& metadata) {
       metadata.source_case_file.empty() ? std::string("embedded default scene") : metadata.source_case_file;
   const std::string title =
       metadata.title.empty() ? fmt::format("swesph 1D SPH shallow-water profiles: {}", scene) : metadata.title;
-  const std::string history =
-      metadata.history.empty()
-          ? fmt::format("{} {}: profile output of scene '{}' from {}", utc_timestamp_now(), swesph_version_text,
-                        scene, case_file)
-          : metadata.history;
+  const std::string history = metadata.history.empty()
+                                  ? fmt::format("{} {}: profile output of scene '{}' from {}", utc_timestamp_now(),
+                                                swesph_version_text, scene, case_file)
+                                  : metadata.history;
 
   // "CF-1.8" alone until the UGRID mesh is written; then "CF-1.8 UGRID-1.0" (not CF-1.11: GDAL 3.6 misreads it).
   file_.put_attribute(global_attributes, "Conventions", "CF-1.8");
@@ -201,9 +196,10 @@ void ProfileWriter::define_global_attributes(const Metadata& metadata) {
 void ProfileWriter::check_record(double time_s, const ProfileFields& fields) const {
   const auto check_length = [&](std::size_t length, const char* variable) {
     if (length != chainage_count_) {
-      throw OutputError(fmt::format("profile file '{}', variable '{}': record has {} values, the file has {} "
-                                    "chainage points",
-                                    file_.path().string(), variable, length, chainage_count_));
+      throw OutputError(
+          fmt::format("profile file '{}', variable '{}': record has {} values, the file has {} "
+                      "chainage points",
+                      file_.path().string(), variable, length, chainage_count_));
     }
   };
   for (const RecordField& field : record_fields) check_length((fields.*field.values).size(), field.name);
@@ -211,9 +207,10 @@ void ProfileWriter::check_record(double time_s, const ProfileFields& fields) con
   check_length(fields.wet.size(), "wet");
 
   if (!std::isfinite(time_s) || (records_written_ > 0 && !(time_s > last_time_s_))) {
-    throw OutputError(fmt::format("profile file '{}', variable 'time': record time {} s must be finite and after "
-                                  "the previous record's {} s",
-                                  file_.path().string(), time_s, last_time_s_));
+    throw OutputError(
+        fmt::format("profile file '{}', variable 'time': record time {} s must be finite and after "
+                    "the previous record's {} s",
+                    file_.path().string(), time_s, last_time_s_));
   }
   if (records_written_ > 0) {
     for (std::size_t i = 0; i < chainage_count_; ++i) {

@@ -25,7 +25,7 @@ class ProfileWriter {
     std::string title;             // empty: a generic title naming the scene
     std::string source_case_file;  // path of the case file; empty for the embedded default scene
     std::string scene_name;
-    std::string history;           // empty: one line with the creation time (UTC) and the swesph version
+    std::string history;  // empty: one line with the creation time (UTC) and the swesph version
   };
 
   // Creates the file and writes its header. chainage_m: the output points (m), strictly increasing.

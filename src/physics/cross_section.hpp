@@ -42,8 +42,7 @@ class RectangularSection final : public CrossSection {
 };
 
 inline std::unique_ptr<CrossSection> make_cross_section(const ChannelSpec& channel) {
-  if (channel.section == SectionType::Rectangular)
-    return std::make_unique<RectangularSection>(channel.width_m, true);
+  if (channel.section == SectionType::Rectangular) return std::make_unique<RectangularSection>(channel.width_m, true);
   return std::make_unique<RectangularSection>(1.0, false);
 }
 

@@ -14,9 +14,9 @@ namespace swesph {
 struct NeighbourCloud {
   std::vector<double> position_m, velocity_m_per_s, volume, wetted_area, smoothing_length_m, grad_h_omega,
       bed_elevation_m;
-  std::vector<std::size_t> source;  // the real particle each cloud entry is (or mirrors)
+  std::vector<std::size_t> source;    // the real particle each cloud entry is (or mirrors)
   std::vector<double> velocity_sign;  // +1 for real particles, -1 for ghosts
-  std::size_t first_real = 0;  // cloud index of real particle 0
+  std::size_t first_real = 0;         // cloud index of real particle 0
   std::size_t real_count = 0;
   std::size_t size() const { return position_m.size(); }
 };

@@ -42,7 +42,8 @@ struct WendlandC2Shape {
 };
 
 // Kernel functions for one shape, given r (m, signed) and 1/l (1/m).
-template <class Shape> struct KernelOf {
+template <class Shape>
+struct KernelOf {
   static double value(double r, double inv_l) { return Shape::value(std::abs(r) * inv_l) * inv_l; }
   static double gradient(double r, double inv_l) {
     const double g = Shape::derivative(std::abs(r) * inv_l) * inv_l * inv_l;
@@ -62,7 +63,8 @@ template <class Shape> struct KernelOf {
 };
 
 // Calls f(KernelOf<Shape>{}) for the scene's kernel type.
-template <class F> decltype(auto) with_kernel(KernelType type, F&& f) {
+template <class F>
+decltype(auto) with_kernel(KernelType type, F&& f) {
   if (type == KernelType::WendlandC2) return f(KernelOf<WendlandC2Shape>{});
   return f(KernelOf<CubicSplineShape>{});
 }

@@ -15,15 +15,14 @@ void accelerations(K kernel, ParticleSet& p, const NeighbourCloud& c, const Cros
                    const MomentumTerms& terms) {
   const double g = terms.gravity_m_per_s2;
   const std::size_t n = c.size();
-  // Per cloud entry: P/(Omega A^2), 1/l, the surface, and the wave speed the viscosity needs.
-  std::vector<double> pressure_factor(n), wave_speed(n), inv_l(n), surface(n), spacing(n);
+  // Per cloud entry: P/(Omega A^2), 1/smoothing length, the surface, and the wave speed the viscosity needs.
+  std::vector<double> pressure_factor(n), wave_speed(n), inverse_length(n), surface(n), spacing(n);
   for (std::size_t j = 0; j < n; ++j) {
     const double area = c.wetted_area[j];
     const double depth = section.depth_m(area, c.position_m[j]);
-    pressure_factor[j] = g * section.hydrostatic_thrust_m3(depth, c.position_m[j]) /
-                         (c.grad_h_omega[j] * area * area);
+    pressure_factor[j] = g * section.hydrostatic_thrust_m3(depth, c.position_m[j]) / (c.grad_h_omega[j] * area * area);
     wave_speed[j] = std::sqrt(g * depth);
-    inv_l[j] = 1.0 / c.smoothing_length_m[j];
+    inverse_length[j] = 1.0 / c.smoothing_length_m[j];
     surface[j] = depth + c.bed_elevation_m[j];
     spacing[j] = c.volume[j] / area;  // V_j / A_j, the particle's length (m)
   }
@@ -34,15 +33,15 @@ void accelerations(K kernel, ParticleSet& p, const NeighbourCloud& c, const Cros
 
   for (std::size_t k = 0; k < c.real_count; ++k) {
     const std::size_t i = c.first_real + k;
-    const double xi = c.position_m[i], li = c.smoothing_length_m[i], ui = c.velocity_m_per_s[i];
+    const double xi = c.position_m[i], smoothing_length_i = c.smoothing_length_m[i], ui = c.velocity_m_per_s[i];
     const double zi = c.bed_elevation_m[i];
     const double width_i = section.top_width_m(surface[i] - zi, xi);
     double pressure = 0.0, slope_sum = 0.0, slope_norm = 0.0, viscosity = 0.0;
     for (std::size_t j = ranges[k].begin; j < ranges[k].end; ++j) {
       if (j == i) continue;
       const double r = xi - c.position_m[j];
-      const double grad_i = kernel.gradient(r, inv_l[i]);  // zero outside the support
-      const double grad_j = kernel.gradient(r, inv_l[j]);
+      const double grad_i = kernel.gradient(r, inverse_length[i]);  // zero outside the support
+      const double grad_j = kernel.gradient(r, inverse_length[j]);
       if (grad_i == 0.0 && grad_j == 0.0) continue;
       const double vj = c.volume[j];
       switch (form) {
@@ -63,8 +62,8 @@ void accelerations(K kernel, ParticleSet& p, const NeighbourCloud& c, const Cros
       }
       if (viscosity_model) {
         const double pi_ij = viscosity_model->pair_term(
-            r, ui - c.velocity_m_per_s[j], 0.5 * (li + c.smoothing_length_m[j]), 0.5 * (wave_speed[i] + wave_speed[j]),
-            0.5 * (c.wetted_area[i] + c.wetted_area[j]));
+            r, ui - c.velocity_m_per_s[j], 0.5 * (smoothing_length_i + c.smoothing_length_m[j]),
+            0.5 * (wave_speed[i] + wave_speed[j]), 0.5 * (c.wetted_area[i] + c.wetted_area[j]));
         viscosity += vj * pi_ij * 0.5 * (grad_i + grad_j);
       }
     }
@@ -76,8 +75,8 @@ void accelerations(K kernel, ParticleSet& p, const NeighbourCloud& c, const Cros
 
 }  // namespace
 
-void compute_accelerations(ParticleSet& p, const NeighbourCloud& c, const Kernel& kernel,
-                           const CrossSection& section, const MomentumTerms& terms) {
+void compute_accelerations(ParticleSet& p, const NeighbourCloud& c, const Kernel& kernel, const CrossSection& section,
+                           const MomentumTerms& terms) {
   with_kernel(kernel.type(), [&](auto k) { accelerations(k, p, c, section, terms); });
 }
 

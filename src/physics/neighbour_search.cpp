@@ -6,8 +6,8 @@
 
 namespace swesph {
 
-std::vector<IndexRange> interaction_ranges(std::span<const double> x, std::span<const double> l,
-                                           std::size_t first, std::size_t count) {
+std::vector<IndexRange> interaction_ranges(std::span<const double> x, std::span<const double> l, std::size_t first,
+                                           std::size_t count) {
   const std::size_t n = x.size();
   // Own-support ranges of every entry.
   std::vector<IndexRange> own(n);

@@ -28,8 +28,7 @@ inline IndexRange range_within(std::span<const double> x, double centre, double 
 
 // For entries first .. first+count-1, a range holding every j with |x_i - x_j| < 2 max(l_i, l_j).
 // The range may hold a few entries that fail the test; callers test each pair.
-std::vector<IndexRange> interaction_ranges(std::span<const double> positions,
-                                           std::span<const double> smoothing_lengths, std::size_t first,
-                                           std::size_t count);
+std::vector<IndexRange> interaction_ranges(std::span<const double> positions, std::span<const double> smoothing_lengths,
+                                           std::size_t first, std::size_t count);
 
 }  // namespace swesph

@@ -27,36 +27,36 @@ void summation_pass(K kernel, ParticleSet& p, const NeighbourCloud& cloud, const
     const auto i = static_cast<Eigen::Index>(k);
     const double xi = p.position_m[i];
     const double constant = p.smoothing_constant[i];
-    const double l_cap = settings.max_smoothing_growth * reference_length[i];
+    const double length_cap_m = settings.max_smoothing_growth * reference_length[i];
     const double previous_area = p.wetted_area[i] > 0.0 ? p.wetted_area[i] : constant / reference_length[i];
     const double zi = p.bed_elevation_m[i];
     const double width = bed_coupled ? section.top_width_m(p.depth_m[i], xi) : 0.0;
     double area = previous_area, omega = 1.0;
     bool converged = false;
     for (int it = 0; it < settings.max_iterations && !converged; ++it) {
-      const double l = std::min(constant / area, l_cap);
-      const double inv_l = 1.0 / l;
-      hint = range_within(x, xi, kernel_support_factor * l, hint);
+      const double smoothing_length_m = std::min(constant / area, length_cap_m);
+      const double inverse_length = 1.0 / smoothing_length_m;
+      hint = range_within(x, xi, kernel_support_factor * smoothing_length_m, hint);
       double sum = 0.0, sum_dl = 0.0;
       for (std::size_t j = hint.begin; j < hint.end; ++j) {
         const double r = xi - x[j];
-        const double m = bed_coupled ? surface_datum_mass(cloud.volume[j], cloud.wetted_area[j], width,
-                                                          cloud.bed_elevation_m[j], zi)
-                                     : cloud.volume[j];
+        const double m =
+            bed_coupled ? surface_datum_mass(cloud.volume[j], cloud.wetted_area[j], width, cloud.bed_elevation_m[j], zi)
+                        : cloud.volume[j];
         double w, w_dl;
-        kernel.value_and_d_dl(r, inv_l, w, w_dl);
+        kernel.value_and_d_dl(r, inverse_length, w, w_dl);
         sum += m * w;
         sum_dl += m * w_dl;
       }
       ++stats.newton_iterations;
-      if (l >= l_cap) {  // capped: the area is the plain sum at the capped length
+      if (smoothing_length_m >= length_cap_m) {  // capped: the area is the plain sum at the capped length
         area = sum;
         omega = 1.0;
         ++stats.capped_particles;
         converged = true;
         break;
       }
-      omega = 1.0 + (l / area) * sum_dl;
+      omega = 1.0 + (smoothing_length_m / area) * sum_dl;
       // Newton step on F(A) = A - sum; keep the area positive if Omega misbehaves far from the root.
       double next = area - (area - sum) / (omega > 0.1 ? omega : 1.0);
       next = std::clamp(next, 0.5 * area, 2.0 * area);
@@ -66,7 +66,7 @@ void summation_pass(K kernel, ParticleSet& p, const NeighbourCloud& cloud, const
     if (!converged) ++stats.unconverged;
     changed[k] = std::abs(area - previous_area) > settings.relative_tolerance * previous_area;
     p.wetted_area[i] = area;
-    p.smoothing_length_m[i] = std::min(constant / area, l_cap);
+    p.smoothing_length_m[i] = std::min(constant / area, length_cap_m);
     p.grad_h_omega[i] = omega;
   }
 }

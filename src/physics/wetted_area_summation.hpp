@@ -29,8 +29,8 @@ inline double surface_datum_mass(double volume_j, double area_j, double width_i,
 struct SummationStats {
   long long newton_iterations = 0;
   long long capped_particles = 0;
-  long long passes = 0;        // Jacobi passes of the bed-coupled summation
-  long long unconverged = 0;   // Newton solves, or pass sequences, that hit their cap short of the tolerance
+  long long passes = 0;       // Jacobi passes of the bed-coupled summation
+  long long unconverged = 0;  // Newton solves, or pass sequences, that hit their cap short of the tolerance
 };
 
 struct SummationSettings {

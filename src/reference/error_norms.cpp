@@ -5,8 +5,8 @@
 #include <cmath>
 #include <limits>
 #include <optional>
-#include <string>
 #include <stdexcept>
+#include <string>
 
 namespace swesph {
 

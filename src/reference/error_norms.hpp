@@ -19,14 +19,14 @@
 namespace swesph {
 
 struct ErrorNorms {
-  double paper_l2_depth;         // dimensionless, normalised by the exact depth
-  double paper_l2_velocity;      // dimensionless, normalised by sqrt(g * exact depth)
+  double paper_l2_depth;     // dimensionless, normalised by the exact depth
+  double paper_l2_velocity;  // dimensionless, normalised by sqrt(g * exact depth)
   double rms_depth_m;
   double rms_velocity_m_per_s;
   double linf_depth_m;
   double linf_velocity_m_per_s;
-  std::size_t wet_points;        // N, the points counted
-  double l1_depth_m = 0.0;       // mean |depth error| over the same points (m); shocks converge at order ~1 in it
+  std::size_t wet_points;   // N, the points counted
+  double l1_depth_m = 0.0;  // mean |depth error| over the same points (m); shocks converge at order ~1 in it
 };
 
 // Norms of (depth_m, velocity_m_per_s) sampled at x_m against ref at time t_s. The three spans must have equal size.

@@ -40,8 +40,8 @@ SceneReference reference_for(const Scene& scene, StepClosure closure) {
   const double g = scene.gravity_m_per_s2;
   if (init.type == InitialStateType::LakeAtRest) {
     Bathymetry bed(scene.bed);
-    ref.solution = std::make_unique<StillWater>(init.surface_elevation_m,
-                                                [bed](double x) { return bed.elevation_m(x); });
+    ref.solution =
+        std::make_unique<StillWater>(init.surface_elevation_m, [bed](double x) { return bed.elevation_m(x); });
     return ref;
   }
   // The dam-break solutions are frictionless; with Manning friction the scene has no exact solution.
@@ -53,8 +53,8 @@ SceneReference reference_for(const Scene& scene, StepClosure closure) {
                                      (length - init.dam_position_m) / (2.0 * std::sqrt(g * init.upstream_depth_m)));
       ref.solution = std::move(ritter);
     } else if (init.downstream_depth_m < init.upstream_depth_m) {
-      auto stoker = std::make_unique<StokerDamBreak>(init.upstream_depth_m, init.downstream_depth_m,
-                                                     init.dam_position_m, g);
+      auto stoker =
+          std::make_unique<StokerDamBreak>(init.upstream_depth_m, init.downstream_depth_m, init.dam_position_m, g);
       ref.shock_threshold_depth_m = 0.5 * (stoker->intermediate_depth_m() + init.downstream_depth_m);
       ref.valid_until_s = wall_limit(scene, init.dam_position_m / std::sqrt(g * init.upstream_depth_m),
                                      (length - init.dam_position_m) / stoker->shock_speed_m_per_s());
@@ -64,8 +64,8 @@ SceneReference reference_for(const Scene& scene, StepClosure closure) {
              scene.bed.step_height_m > 0.0 && init.downstream_depth_m > 0.0) {
     std::unique_ptr<StepDamBreak> step;
     try {
-      step = std::make_unique<StepDamBreak>(init.upstream_depth_m, init.downstream_depth_m,
-                                            scene.bed.step_position_m, scene.bed.step_height_m, closure, g);
+      step = std::make_unique<StepDamBreak>(init.upstream_depth_m, init.downstream_depth_m, scene.bed.step_position_m,
+                                            scene.bed.step_height_m, closure, g);
     } catch (const std::invalid_argument&) {
       return ref;  // a wave structure the solution does not cover (e.g. supercritical flow on the step)
     }

@@ -249,11 +249,10 @@ class CaseReader {
 
     ParticleSpec& particles = scene.particles;
     particles.count = integer("particles.count");
-    particles.spacing = to_enum<ParticleSpacing>(
-        choice("particles.spacing"),
-        {{"equal_volume", ParticleSpacing::EqualVolume},
-         {"graded", ParticleSpacing::Graded},
-         {"uniform", ParticleSpacing::Uniform}});
+    particles.spacing =
+        to_enum<ParticleSpacing>(choice("particles.spacing"), {{"equal_volume", ParticleSpacing::EqualVolume},
+                                                               {"graded", ParticleSpacing::Graded},
+                                                               {"uniform", ParticleSpacing::Uniform}});
     particles.smoothing_ratio = real("particles.smoothing_ratio");
     particles.kernel = to_enum<KernelType>(choice("particles.kernel"), {{"cubic_spline", KernelType::CubicSpline},
                                                                         {"wendland_c2", KernelType::WendlandC2}});
@@ -263,10 +262,10 @@ class CaseReader {
     numerics.depth_tolerance = real("numerics.depth_tolerance");
     numerics.max_depth_iterations = integer("numerics.max_depth_iterations");
     numerics.dry_depth_m = real("numerics.dry_depth");
-    numerics.surface_gradient = to_enum<SurfaceGradient>(choice("numerics.surface_gradient"),
-                                                         {{"surface_datum", SurfaceGradient::SurfaceDatum},
-                                                          {"bed_gradient", SurfaceGradient::BedGradient},
-                                                          {"difference", SurfaceGradient::Difference}});
+    numerics.surface_gradient =
+        to_enum<SurfaceGradient>(choice("numerics.surface_gradient"), {{"surface_datum", SurfaceGradient::SurfaceDatum},
+                                                                       {"bed_gradient", SurfaceGradient::BedGradient},
+                                                                       {"difference", SurfaceGradient::Difference}});
 
     // Optional physics: an absent table builds nothing.
     if (table_present("viscosity")) {

@@ -20,16 +20,16 @@ enum class SurfaceGradient { SurfaceDatum, BedGradient, Difference };
 struct ChannelSpec {
   double length_m = 0.0;
   SectionType section = SectionType::UnitWidth;
-  double width_m = 1.0;                       // rectangular sections only
-  BoundaryType left = BoundaryType::Wall;     // x = 0
-  BoundaryType right = BoundaryType::Wall;    // x = length
+  double width_m = 1.0;                     // rectangular sections only
+  BoundaryType left = BoundaryType::Wall;   // x = 0
+  BoundaryType right = BoundaryType::Wall;  // x = length
 };
 
 struct BedSpec {
   BedShape shape = BedShape::Flat;
   double step_position_m = 0.0;  // bed = step_height for x >= step_position
   double step_height_m = 0.0;
-  double bump_centre_m = 0.0;    // bed = bump_height (1 - ((x - centre)/half_width)^2) inside
+  double bump_centre_m = 0.0;  // bed = bump_height (1 - ((x - centre)/half_width)^2) inside
   double bump_half_width_m = 0.0;
   double bump_height_m = 0.0;
 };
@@ -66,7 +66,7 @@ struct NumericsSpec {
   double cfl = 0.6;
   double depth_tolerance = 1e-12;  // relative, Newton-Raphson on the wetted area
   int max_depth_iterations = 50;
-  double dry_depth_m = 1e-3;       // below this a point counts as dry in outputs and norms
+  double dry_depth_m = 1e-3;  // below this a point counts as dry in outputs and norms
   SurfaceGradient surface_gradient = SurfaceGradient::SurfaceDatum;
 };
 
@@ -75,14 +75,14 @@ struct ViscositySpec {  // Monaghan artificial viscosity
   double beta = 0.0;
 };
 
-struct FrictionSpec {  // Manning
-  double manning_n = 0.0;          // s m^(-1/3)
-  double minimum_depth_m = 1e-3;   // depth floor in the friction term
+struct FrictionSpec {             // Manning
+  double manning_n = 0.0;         // s m^(-1/3)
+  double minimum_depth_m = 1e-3;  // depth floor in the friction term
 };
 
 struct OutputSpec {
-  std::vector<double> times_s;     // record times; the final time is always written
-  double grid_spacing_m = 0.0;     // 0 = the finest initial particle spacing
+  std::vector<double> times_s;  // record times; the final time is always written
+  double grid_spacing_m = 0.0;  // 0 = the finest initial particle spacing
 };
 
 struct Scene {

@@ -79,8 +79,8 @@ class ConvergenceTest : public testing::ScratchDirectoryTest {
     }
 
     std::printf("%s at t = %g s, against %s\n", stem.c_str(), final_time_s, reference_name.c_str());
-    std::printf("%9s %15s %7s %16s %7s %16s %13s %14s %10s\n", "particles", "grid L1 d [m]", "order",
-                "grid RMS d [m]", "order", "particle RMS [m]", "paper L2 (p)", "shock err [m]", "wall [s]");
+    std::printf("%9s %15s %7s %16s %7s %16s %13s %14s %10s\n", "particles", "grid L1 d [m]", "order", "grid RMS d [m]",
+                "order", "particle RMS [m]", "paper L2 (p)", "shock err [m]", "wall [s]");
     for (std::size_t k = 0; k < samples.size(); ++k) {
       const Sample& s = samples[k];
       std::string l1_order, rms_order;
@@ -89,8 +89,8 @@ class ConvergenceTest : public testing::ScratchDirectoryTest {
         rms_order = fmt::format("{:.3f}", std::log2(samples[k - 1].grid_rms_depth_m / s.grid_rms_depth_m));
       }
       std::printf("%9d %15.4e %7s %16.4e %7s %16.4e %13.4f %+14.4f %10.3f\n", s.particles, s.grid_l1_depth_m,
-                  l1_order.c_str(), s.grid_rms_depth_m, rms_order.c_str(), s.particle_rms_depth_m,
-                  s.paper_l2_depth, s.shock_error_m, s.wall_time_s);
+                  l1_order.c_str(), s.grid_rms_depth_m, rms_order.c_str(), s.particle_rms_depth_m, s.paper_l2_depth,
+                  s.shock_error_m, s.wall_time_s);
     }
     const double l1_order = observed_order(samples, &Sample::grid_l1_depth_m);
     const double rms_order = observed_order(samples, &Sample::grid_rms_depth_m);
@@ -99,11 +99,10 @@ class ConvergenceTest : public testing::ScratchDirectoryTest {
 
     for (std::size_t k = 1; k < samples.size(); ++k)
       EXPECT_LT(samples[k].grid_l1_depth_m, samples[k - 1].grid_l1_depth_m)
-          << "grid L1 depth error did not fall from " << samples[k - 1].particles << " to "
-          << samples[k].particles << " particles";
+          << "grid L1 depth error did not fall from " << samples[k - 1].particles << " to " << samples[k].particles
+          << " particles";
     EXPECT_GT(l1_order, minimum_order);
   }
-
 };
 
 class DamBreakWetBed : public ConvergenceTest {};

@@ -44,9 +44,9 @@ std::size_t records_in(const std::filesystem::path& file) {
 class CommandLine : public ::testing::Test {
  protected:
   void SetUp() override {
-    directory_ = std::filesystem::temp_directory_path() /
-                 ("swesph_cli_" + std::to_string(::getpid()) + "_" +
-                  ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    directory_ =
+        std::filesystem::temp_directory_path() / ("swesph_cli_" + std::to_string(::getpid()) + "_" +
+                                                  ::testing::UnitTest::GetInstance()->current_test_info()->name());
     std::filesystem::create_directories(directory_);
   }
   void TearDown() override { std::filesystem::remove_all(directory_); }
@@ -54,8 +54,7 @@ class CommandLine : public ::testing::Test {
 };
 
 // A small, fast version of the embedded default scene.
-const std::string kSmallDefault =
-    "--set particles.count=400 --set scene.duration=0.5 --set 'output.times=[0.25, 0.5]'";
+const std::string kSmallDefault = "--set particles.count=400 --set scene.duration=0.5 --set 'output.times=[0.25, 0.5]'";
 
 TEST_F(CommandLine, RunsTheEmbeddedDefaultSceneAndWritesItsProfile) {
   const auto file = directory_ / "default.nc";
@@ -111,11 +110,12 @@ TEST_F(CommandLine, CheckAcceptsEveryShippedCase) {
 // must stop with a diagnosis naming time and particle, exit 3, and keep the record written at 0.05 s.
 TEST_F(CommandLine, UnstableRunExitsWithDiagnosisAndKeepsEarlierRecords) {
   const auto file = directory_ / "unstable.nc";
-  const Outcome outcome = run(
-      "run --set channel.length=10.0 --set initial.dam_position=5.0 --set initial.upstream_depth=1.0 "
-      "--set initial.downstream_depth=0.001 --set particles.count=200 --set particles.spacing=uniform "
-      "--set numerics.cfl=1.0 --set viscosity.alpha=0.0 --set scene.duration=2.0 --set 'output.times=[0.05, 2.0]' "
-      "-o " + file.string());
+  const Outcome outcome =
+      run("run --set channel.length=10.0 --set initial.dam_position=5.0 --set initial.upstream_depth=1.0 "
+          "--set initial.downstream_depth=0.001 --set particles.count=200 --set particles.spacing=uniform "
+          "--set numerics.cfl=1.0 --set viscosity.alpha=0.0 --set scene.duration=2.0 --set 'output.times=[0.05, 2.0]' "
+          "-o " +
+          file.string());
   EXPECT_EQ(outcome.exit_code, 3) << outcome.output;
   EXPECT_NE(outcome.output.find("FAILED: unstable at t = "), std::string::npos) << outcome.output;
   EXPECT_NE(outcome.output.find("particle "), std::string::npos) << outcome.output;

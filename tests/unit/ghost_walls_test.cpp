@@ -109,10 +109,9 @@ TEST(GhostWalls, CloudIsSortedAndHoldsEveryReal) {
   for (std::uint32_t seed : {4u, 5u, 6u}) {
     SCOPED_TRACE(::testing::Message() << "seed " << seed);
     const ParticleSet p = random_particles(seed, 500);
-    for (const WallSet walls : {WallSet{EndGhosts::Mirror, EndGhosts::Mirror, kLength},
-                                WallSet{EndGhosts::Mirror, EndGhosts::None, kLength},
-                                WallSet{EndGhosts::None, EndGhosts::Mirror, kLength},
-                                WallSet{EndGhosts::None, EndGhosts::None, kLength}}) {
+    for (const WallSet walls :
+         {WallSet{EndGhosts::Mirror, EndGhosts::Mirror, kLength}, WallSet{EndGhosts::Mirror, EndGhosts::None, kLength},
+          WallSet{EndGhosts::None, EndGhosts::Mirror, kLength}, WallSet{EndGhosts::None, EndGhosts::None, kLength}}) {
       SCOPED_TRACE(::testing::Message() << "left wall " << (walls.left == EndGhosts::Mirror) << ", right wall "
                                         << (walls.right == EndGhosts::Mirror));
       const NeighbourCloud c = build_neighbour_cloud(p, walls);

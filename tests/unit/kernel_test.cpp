@@ -19,7 +19,8 @@ std::string name_of(KernelType type) { return type == KernelType::CubicSpline ? 
 
 // Composite 5-point Gauss-Legendre rule of f over [a, b] with `pieces` equal sub-intervals. Exact (to round-off) for
 // piecewise polynomials of degree <= 9 whose break points lie on sub-interval ends.
-template <class F> double gauss_legendre(F&& f, double a, double b, int pieces) {
+template <class F>
+double gauss_legendre(F&& f, double a, double b, int pieces) {
   constexpr std::array<double, 5> node = {0.0, -0.5384693101056831, 0.5384693101056831, -0.9061798459386640,
                                           0.9061798459386640};
   constexpr std::array<double, 5> weight = {0.5688888888888889, 0.4786286704993665, 0.4786286704993665,

@@ -64,8 +64,8 @@ TEST(NeighbourSearch, InteractionRangesMatchBruteForce) {
       const Cloud c = random_cloud(seed, n, lattice);
       const double l_max = *std::max_element(c.l.begin(), c.l.end());
       for (const auto& [first, count] : {std::pair<std::size_t, std::size_t>{0, n}, {37, n - 81}}) {
-        SCOPED_TRACE(::testing::Message() << "seed " << seed << (lattice ? ", lattice" : "") << ", first " << first
-                                          << ", count " << count);
+        SCOPED_TRACE(::testing::Message()
+                     << "seed " << seed << (lattice ? ", lattice" : "") << ", first " << first << ", count " << count);
         const std::vector<IndexRange> ranges = interaction_ranges(c.x, c.l, first, count);
         ASSERT_EQ(ranges.size(), count);
         long long missed = 0, pairs = 0, wider_than_own = 0;
@@ -121,8 +121,8 @@ TEST(NeighbourSearch, RangeWithinMatchesBruteForceFromAnyHint) {
           EXPECT_EQ(got.begin, got.end) << "x = " << x << ", radius = " << r << ": expected no entries";
           EXPECT_LE(got.end, n);
         } else {
-          EXPECT_EQ(got.begin, want.begin) << "x = " << x << ", radius = " << r << ", hint [" << hint.begin << ", "
-                                           << hint.end << ")";
+          EXPECT_EQ(got.begin, want.begin)
+              << "x = " << x << ", radius = " << r << ", hint [" << hint.begin << ", " << hint.end << ")";
           EXPECT_EQ(got.end, want.end) << "x = " << x << ", radius = " << r << ", hint [" << hint.begin << ", "
                                        << hint.end << ")";
         }

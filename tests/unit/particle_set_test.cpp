@@ -15,9 +15,8 @@ namespace {
 
 // Pointers to the core columns, in a fixed order, so a test can fill and check them all.
 std::array<Eigen::ArrayXd*, 10> core_columns(ParticleSet& p) {
-  return {&p.position_m,         &p.velocity_m_per_s, &p.volume,          &p.wetted_area,
-          &p.depth_m,            &p.smoothing_length_m, &p.smoothing_constant, &p.grad_h_omega,
-          &p.bed_elevation_m,    &p.acceleration_m_per_s2};
+  return {&p.position_m,         &p.velocity_m_per_s,   &p.volume,       &p.wetted_area,     &p.depth_m,
+          &p.smoothing_length_m, &p.smoothing_constant, &p.grad_h_omega, &p.bed_elevation_m, &p.acceleration_m_per_s2};
 }
 
 // Value of column c at particle i: unique per (column, particle), so any misplaced entry is detected.
@@ -48,13 +47,15 @@ void expect_columns_hold(ParticleSet& p, const std::vector<std::size_t>& expecte
   for (std::size_t c = 0; c < columns.size(); ++c) {
     ASSERT_EQ(columns[c]->size(), static_cast<Eigen::Index>(expected.size())) << "core column " << c;
     for (std::size_t k = 0; k < expected.size(); ++k)
-      EXPECT_EQ((*columns[c])[static_cast<Eigen::Index>(k)], tag(c, expected[k])) << "core column " << c << ", entry " << k;
+      EXPECT_EQ((*columns[c])[static_cast<Eigen::Index>(k)], tag(c, expected[k]))
+          << "core column " << c << ", entry " << k;
   }
   for (const auto& [name, index] : {std::pair<std::string, std::size_t>{"a", 10}, {"b", 11}}) {
     const Eigen::ArrayXd& column = p.column(name);
     ASSERT_EQ(column.size(), static_cast<Eigen::Index>(expected.size())) << "registered column " << name;
     for (std::size_t k = 0; k < expected.size(); ++k)
-      EXPECT_EQ(column[static_cast<Eigen::Index>(k)], tag(index, expected[k])) << "registered column " << name << ", entry " << k;
+      EXPECT_EQ(column[static_cast<Eigen::Index>(k)], tag(index, expected[k]))
+          << "registered column " << name << ", entry " << k;
   }
 }
 
@@ -90,7 +91,8 @@ TEST(ParticleSet, SortByPositionRestoresOrder) {
   for (std::size_t i = 0; i < x.size(); ++i) p.position_m[static_cast<Eigen::Index>(i)] = x[i];
   p.sort_by_position();
 
-  for (Eigen::Index k = 1; k < p.position_m.size(); ++k) EXPECT_LE(p.position_m[k - 1], p.position_m[k]) << "entry " << k;
+  for (Eigen::Index k = 1; k < p.position_m.size(); ++k)
+    EXPECT_LE(p.position_m[k - 1], p.position_m[k]) << "entry " << k;
   // Expected old indices in ascending (stable) order: 0.1(3) 0.2(7) 0.3(1) 0.3(4) 0.5(0) 0.7(5) 0.9(2) 0.9(6).
   const std::vector<std::size_t> expected = {3, 7, 1, 4, 0, 5, 2, 6};
   for (std::size_t k = 0; k < expected.size(); ++k) {

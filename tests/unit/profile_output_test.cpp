@@ -41,15 +41,13 @@ using swesph::ProfileFields;
 struct ParticleColumns {
   std::vector<double> position_m, volume, depth_m, smoothing_length_m, velocity_m_per_s;
 
-  ParticleView view() const {
-    return ParticleView{position_m, volume, depth_m, smoothing_length_m, velocity_m_per_s};
-  }
+  ParticleView view() const { return ParticleView{position_m, volume, depth_m, smoothing_length_m, velocity_m_per_s}; }
 };
 
 // Equal-volume particles at the centres of cells of width spacing_m over [start_m, end_m], holding a uniform
 // depth and velocity in a rectangular channel of width width_m.
-ParticleColumns uniform_lattice(double start_m, double end_m, double spacing_m, double depth_m,
-                                double velocity_m_per_s, double width_m, double smoothing_ratio) {
+ParticleColumns uniform_lattice(double start_m, double end_m, double spacing_m, double depth_m, double velocity_m_per_s,
+                                double width_m, double smoothing_ratio) {
   ParticleColumns particles;
   const auto count = static_cast<std::size_t>(std::llround((end_m - start_m) / spacing_m));
   for (std::size_t k = 0; k < count; ++k) {
@@ -81,8 +79,8 @@ TEST(ProfileInterpolation, ReproducesUniformState) {
   const ParticleColumns particles = uniform_lattice(0.0, 10.0, spacing_m, depth_m, velocity_m_per_s, width_m, 1.0);
   const std::vector<double> chainage = evenly_spaced(1.0, 9.0, 81);
 
-  const ProfileFields fields = interpolate_profile(chainage, particles.view(), 1e-3, sloping_bed,
-                                                   [&](double) { return width_m; });
+  const ProfileFields fields =
+      interpolate_profile(chainage, particles.view(), 1e-3, sloping_bed, [&](double) { return width_m; });
 
   ASSERT_EQ(fields.water_depth_m.size(), chainage.size());
   for (std::size_t i = 0; i < chainage.size(); ++i) {
@@ -119,8 +117,8 @@ TEST(ProfileInterpolation, TapersToZeroAcrossTheFront) {
   const double last_m = particles.position_m.back();
   const std::vector<double> chainage{edge_m, last_m + 1.5 * smoothing_m, last_m + 2.0 * smoothing_m};
 
-  const ProfileFields fields =
-      interpolate_profile(chainage, particles.view(), 1e-3, [](double) { return 0.0; }, [](double) { return 1.0; });
+  const ProfileFields fields = interpolate_profile(
+      chainage, particles.view(), 1e-3, [](double) { return 0.0; }, [](double) { return 1.0; });
 
   double summation_depth_m = 0.0;  // sum_j V_j W / width at the edge, computed here independently
   for (std::size_t j = 0; j < particles.position_m.size(); ++j) {
@@ -140,17 +138,18 @@ TEST(ProfileInterpolation, UsesTheRunsKernel) {
   const double depth_m = 0.25, spacing_m = 0.025;
   const ParticleColumns particles = uniform_lattice(0.0, 3.0, spacing_m, depth_m, 0.0, 1.0, 1.0);
   const std::vector<double> chainage{3.0};
-  const ProfileFields fields = interpolate_profile(chainage, particles.view(), 1e-3, [](double) { return 0.0; },
-                                                   [](double) { return 1.0; }, swesph::KernelType::WendlandC2);
+  const ProfileFields fields = interpolate_profile(
+      chainage, particles.view(), 1e-3, [](double) { return 0.0; }, [](double) { return 1.0; },
+      swesph::KernelType::WendlandC2);
   double wendland_depth_m = 0.0;
   for (std::size_t j = 0; j < particles.position_m.size(); ++j) {
     const double q = std::abs(3.0 - particles.position_m[j]) / spacing_m;
-    if (q < 2.0) wendland_depth_m += particles.volume[j] * 5.0 / (8.0 * spacing_m) * std::pow(1.0 - 0.5 * q, 3) *
-                                     (1.0 + 1.5 * q);
+    if (q < 2.0)
+      wendland_depth_m += particles.volume[j] * 5.0 / (8.0 * spacing_m) * std::pow(1.0 - 0.5 * q, 3) * (1.0 + 1.5 * q);
   }
   EXPECT_NEAR(fields.water_depth_m[0], wendland_depth_m, 1e-12);
-  const ProfileFields cubic = interpolate_profile(chainage, particles.view(), 1e-3, [](double) { return 0.0; },
-                                                  [](double) { return 1.0; });
+  const ProfileFields cubic = interpolate_profile(
+      chainage, particles.view(), 1e-3, [](double) { return 0.0; }, [](double) { return 1.0; });
   EXPECT_GT(std::abs(cubic.water_depth_m[0] - wendland_depth_m), 1e-4);
 }
 
@@ -160,8 +159,8 @@ TEST(ProfileInterpolation, MarksDryPointsBeyondFront) {
   const double front_m = 5.0, support_m = 2.0 * smoothing_ratio * spacing_m;
   const std::vector<double> chainage = evenly_spaced(0.0, 10.0, 41);
 
-  const ProfileFields fields = interpolate_profile(chainage, particles.view(), 1e-3, sloping_bed,
-                                                   [](double) { return 1.0; });
+  const ProfileFields fields =
+      interpolate_profile(chainage, particles.view(), 1e-3, sloping_bed, [](double) { return 1.0; });
 
   std::size_t dry_points = 0;
   for (std::size_t i = 0; i < chainage.size(); ++i) {
@@ -237,9 +236,8 @@ class TemporaryDirectoryTest : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    directory_ = std::filesystem::temp_directory_path() /
-                 ("swesph_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
-                  std::to_string(::getpid()));
+    directory_ = std::filesystem::temp_directory_path() / ("swesph_" + std::string(info->test_suite_name()) + "_" +
+                                                           info->name() + "_" + std::to_string(::getpid()));
     std::filesystem::remove_all(directory_);
     std::filesystem::create_directories(directory_);
   }
@@ -583,9 +581,7 @@ TEST_F(ProfileWriter, StoresRecordsInCompressedOneRecordChunks) {
   EXPECT_NE(header->find(":_Format = \"netCDF-4\" ;"), std::string::npos);
 }
 
-bool python_has_xarray() {
-  return std::system("/usr/bin/python3 -c 'import xarray, netCDF4' > /dev/null 2>&1") == 0;
-}
+bool python_has_xarray() { return std::system("/usr/bin/python3 -c 'import xarray, netCDF4' > /dev/null 2>&1") == 0; }
 
 TEST_F(ProfileWriter, XarrayDecodes) {
   if (!python_has_xarray()) GTEST_SKIP() << "/usr/bin/python3 lacks xarray or netCDF4";
@@ -616,8 +612,7 @@ with xr.open_dataset(sys.argv[1]) as ds:
     assert ds.water_depth.attrs["standard_name"] == "sea_floor_depth_below_sea_surface"
 print("ok")
 )";
-  const CommandResult python =
-      run_command("/usr/bin/python3 '" + script.string() + "' '" + path.string() + "' 2>&1");
+  const CommandResult python = run_command("/usr/bin/python3 '" + script.string() + "' '" + path.string() + "' 2>&1");
   EXPECT_EQ(python.exit_status, 0) << python.output;
   EXPECT_EQ(python.output, "ok\n");
 }

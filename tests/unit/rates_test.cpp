@@ -229,14 +229,15 @@ TEST(WettedArea, BedCoupledSummationIsConverged) {
     double worst = 0.0;
     Eigen::Index where = 0;
     for (Eigen::Index i = 0; i < p.wetted_area.size(); ++i) {
-      const double change = std::abs(p.wetted_area[i] - sim.particles().wetted_area[i]) / sim.particles().wetted_area[i];
+      const double change =
+          std::abs(p.wetted_area[i] - sim.particles().wetted_area[i]) / sim.particles().wetted_area[i];
       if (change > worst) {
         worst = change;
         where = i;
       }
     }
-    EXPECT_LT(worst, 1e-10) << "particle " << where << " at x = " << p.position_m[where] << " m, l = "
-                            << p.smoothing_length_m[where] << " m";
+    EXPECT_LT(worst, 1e-10) << "particle " << where << " at x = " << p.position_m[where]
+                            << " m, l = " << p.smoothing_length_m[where] << " m";
   }
 }
 

@@ -127,8 +127,7 @@ TEST(Stoker, SatisfiesJumpConditionsAndConservesVolume) {
     const double cl = std::sqrt(kGravity * 10.0);
     const double cm = std::sqrt(kGravity * depth_m);
     const double shock_factor = kGravity * (depth_m + downstream_m) / (2.0 * depth_m * downstream_m);
-    EXPECT_NEAR(2.0 * (cl - cm), (depth_m - downstream_m) * std::sqrt(shock_factor), 1e-12)
-        << ratio;
+    EXPECT_NEAR(2.0 * (cl - cm), (depth_m - downstream_m) * std::sqrt(shock_factor), 1e-12) << ratio;
     EXPECT_NEAR(depth_m * (velocity - shock), -downstream_m * shock, 1e-12) << ratio;
     EXPECT_NEAR(depth_m * velocity * velocity + 0.5 * kGravity * depth_m * depth_m - shock * depth_m * velocity,
                 0.5 * kGravity * downstream_m * downstream_m, 1e-10)
@@ -139,9 +138,9 @@ TEST(Stoker, SatisfiesJumpConditionsAndConservesVolume) {
   EXPECT_THROW(StokerDamBreak(10.0, 10.0, 100.0), std::invalid_argument);
 }
 
-// Step dam break, data/DESIGN.md section 4 (4 m | 1 m over a 1 m step at 10 m, t = 1 s), energy closure (SWASHES; Han & Warnecke
-// 2014): h1 u1 = h2 u2, h1 + u1^2/(2g) = h2 + u2^2/(2g) + dz, u1 = 2 (c0 - c1), shock into the 1 m still water.
-// h1 = 3.09228, u1 = 1.51287, h2 = 1.89991, u2 = 2.46233, S = 5.19851.
+// Step dam break, data/DESIGN.md section 4 (4 m | 1 m over a 1 m step at 10 m, t = 1 s), energy closure (SWASHES; Han &
+// Warnecke 2014): h1 u1 = h2 u2, h1 + u1^2/(2g) = h2 + u2^2/(2g) + dz, u1 = 2 (c0 - c1), shock into the 1 m still
+// water. h1 = 3.09228, u1 = 1.51287, h2 = 1.89991, u2 = 2.46233, S = 5.19851.
 TEST(StepDamBreak, EnergyClosureMatchesSwashes) {
   const StepDamBreak step(4.0, 1.0, 10.0, 1.0, StepClosure::Energy, kGravity);
   const double h1 = step.upstream_intermediate_depth_m();
@@ -171,8 +170,7 @@ TEST(StepDamBreak, MomentumClosureMatchesAlcrudo) {
   EXPECT_NEAR(h2, 1.88854, kHalfUnitIn5thDecimal);
   EXPECT_NEAR(step.shock_speed_m_per_s(), 5.17274, kHalfUnitIn5thDecimal);
   EXPECT_NEAR(h1 * u1, h2 * u2, 1e-12);
-  EXPECT_NEAR(h1 * u1 * u1 + 0.5 * kGravity * (h1 - 1.0) * (h1 - 1.0), h2 * u2 * u2 + 0.5 * kGravity * h2 * h2,
-              1e-11);
+  EXPECT_NEAR(h1 * u1 * u1 + 0.5 * kGravity * (h1 - 1.0) * (h1 - 1.0), h2 * u2 * u2 + 0.5 * kGravity * h2 * h2, 1e-11);
 }
 
 // at(x, t) places each state in its region of xi = (x - 10)/t, with depth above the local bed:
@@ -192,7 +190,8 @@ TEST(StepDamBreak, ProfileHasTheWaveStructureAndLocalDepth) {
   EXPECT_EQ(step.bed_elevation_m(10.0), 1.0);
   // The fan meets the (h1, u1) plateau continuously at xi = u1 - c1.
   const double tail_m = 10.0 + (step.upstream_intermediate_velocity_m_per_s() -
-                                std::sqrt(kGravity * step.upstream_intermediate_depth_m())) * t_s;
+                                std::sqrt(kGravity * step.upstream_intermediate_depth_m())) *
+                                   t_s;
   EXPECT_NEAR(step.at(tail_m - 1e-9, t_s).depth_m, step.upstream_intermediate_depth_m(), 1e-8);
   // Upstream surface not above the downstream one: the assumed right-going structure does not exist.
   EXPECT_THROW(StepDamBreak(2.0, 1.0, 10.0, 1.0, StepClosure::Energy), std::invalid_argument);

@@ -1,9 +1,10 @@
 // Which analytic solution a scene is compared with, and for how long it holds.
+#include "reference/scene_reference.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "reference/scene_reference.hpp"
 #include "reference/stoker_dam_break.hpp"
 
 namespace swesph {

@@ -1,14 +1,14 @@
 // Time stepping as a whole: volume is conserved in a closed channel and booked at a free outfall, output times are
 // hit exactly, Manning friction slows a current without reversing it (and integrates du/dt = -k u^2 exactly where the
 // flow is uniform), and a run that blows up throws an InstabilityError that says when and where.
+#include "core/simulation.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <regex>
 #include <string>
 #include <vector>
-
-#include "core/simulation.hpp"
 
 namespace swesph {
 namespace {
@@ -130,7 +130,8 @@ TEST(Simulation, FrictionSlowsButNeverReverses) {
     for (Eigen::Index i : interior) {
       if (u[i] < 0.0 || u[i] > previous[i]) {
         if (++violations <= 5)
-          ADD_FAILURE() << "t = " << s.time_s() << " s: particle " << i << " velocity " << previous[i] << " -> " << u[i];
+          ADD_FAILURE() << "t = " << s.time_s() << " s: particle " << i << " velocity " << previous[i] << " -> "
+                        << u[i];
       }
     }
     previous = u;

@@ -26,10 +26,10 @@ namespace swesph {
 namespace {
 
 // The paper's L2 depth norms (data/DESIGN.md section 4, Table 1) and the other bars.
-constexpr double kPaperL2DryBed = 0.0982;  // Ritter, at 0.5, 1.0, 1.5 and 2.0 s, 674 particles
-constexpr double kPaperL2WetBed = 0.038;   // Stoker, t = 6 s, each ratio, 8000 particles
-constexpr double kPaperL2Step = 0.219;     // step dam break, t = 1 s, 2000 particles
-constexpr double kShockTolerance_m = 0.3;  // Stoker shock within 0.3 m of exact at t = 6 s
+constexpr double kPaperL2DryBed = 0.0982;      // Ritter, at 0.5, 1.0, 1.5 and 2.0 s, 674 particles
+constexpr double kPaperL2WetBed = 0.038;       // Stoker, t = 6 s, each ratio, 8000 particles
+constexpr double kPaperL2Step = 0.219;         // step dam break, t = 1 s, 2000 particles
+constexpr double kShockTolerance_m = 0.3;      // Stoker shock within 0.3 m of exact at t = 6 s
 constexpr double kStillWaterTolerance = 1e-9;  // m and m/s, after 100 s
 constexpr double kVolumeTolerance = 1e-12;     // relative, closed channels
 
@@ -49,7 +49,6 @@ class SceneRunTest : public testing::ScratchDirectoryTest {
     std::cout << format_report(report);
     return report;
   }
-
 };
 
 // The last record of a run, which must be at time_s (the final time of a dam-break case).

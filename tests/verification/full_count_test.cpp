@@ -49,7 +49,6 @@ class FullCount : public testing::ScratchDirectoryTest {
     EXPECT_LT(std::abs(*record.shock_position_m - *record.exact_shock_position_m), kShockTolerance_m)
         << "shock at " << *record.shock_position_m << " m, exact " << *record.exact_shock_position_m << " m";
   }
-
 };
 
 // Stoker, d_R/d_L = 0.1: d_m = 3.96175 m, u_m = 7.34077 m/s, S = 9.81929 m/s, shock at 158.916 m at 6 s.
