@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "reference/rarefaction_fan.hpp"
+
 namespace swesph {
 
 RitterDamBreak::RitterDamBreak(double upstream_depth_m, double dam_position_m, double gravity_m_per_s2)
@@ -25,8 +27,7 @@ FlowState RitterDamBreak::at(double x_m, double t_s) const {
   const double similarity_m_per_s = (x_m - dam_position_m_) / t_s;  // xi = (x - x_dam)/t
   if (similarity_m_per_s <= -c0) return {upstream_depth_m_, 0.0};
   if (similarity_m_per_s > 2.0 * c0) return {0.0, 0.0};
-  const double fan_celerity_m_per_s = (2.0 * c0 - similarity_m_per_s) / 3.0;  // c = (2 c0 - xi)/3
-  return {fan_celerity_m_per_s * fan_celerity_m_per_s / gravity_m_per_s2_, 2.0 * (similarity_m_per_s + c0) / 3.0};
+  return rarefaction_fan(similarity_m_per_s, c0, gravity_m_per_s2_);
 }
 
 std::string RitterDamBreak::name() const { return "Ritter dry-bed dam break"; }

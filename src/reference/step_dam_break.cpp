@@ -9,6 +9,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "reference/rarefaction_fan.hpp"
+
 namespace swesph {
 
 namespace {
@@ -135,8 +137,7 @@ FlowState StepDamBreak::at(double x_m, double t_s) const {
   const double similarity_m_per_s = (x_m - step_position_m_) / t_s;  // xi = (x - x_step)/t
   if (similarity_m_per_s <= -upstream_celerity) return {upstream_depth_m_, 0.0};
   if (similarity_m_per_s <= upstream_intermediate_velocity_m_per_s_ - intermediate_celerity) {
-    const double fan_celerity = (2.0 * upstream_celerity - similarity_m_per_s) / 3.0;
-    return {fan_celerity * fan_celerity / gravity_m_per_s2_, 2.0 * (similarity_m_per_s + upstream_celerity) / 3.0};
+    return rarefaction_fan(similarity_m_per_s, upstream_celerity, gravity_m_per_s2_);
   }
   if (similarity_m_per_s < 0.0) return {upstream_intermediate_depth_m_, upstream_intermediate_velocity_m_per_s_};
   if (similarity_m_per_s <= shock_speed_m_per_s_) {

@@ -9,6 +9,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "reference/rarefaction_fan.hpp"
+
 namespace swesph {
 
 namespace {
@@ -87,8 +89,7 @@ FlowState StokerDamBreak::at(double x_m, double t_s) const {
   const double similarity_m_per_s = (x_m - dam_position_m_) / t_s;  // xi = (x - x_dam)/t
   if (similarity_m_per_s <= -upstream_celerity) return {upstream_depth_m_, 0.0};
   if (similarity_m_per_s <= intermediate_velocity_m_per_s_ - intermediate_celerity) {
-    const double fan_celerity = (2.0 * upstream_celerity - similarity_m_per_s) / 3.0;
-    return {fan_celerity * fan_celerity / gravity_m_per_s2_, 2.0 * (similarity_m_per_s + upstream_celerity) / 3.0};
+    return rarefaction_fan(similarity_m_per_s, upstream_celerity, gravity_m_per_s2_);
   }
   if (similarity_m_per_s <= shock_speed_m_per_s_) return {intermediate_depth_m_, intermediate_velocity_m_per_s_};
   return {downstream_depth_m_, 0.0};
