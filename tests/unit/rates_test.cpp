@@ -12,6 +12,7 @@
 #include <string>
 
 #include "core/simulation.hpp"
+#include "support/scenes.hpp"
 #include "physics/ghost_walls.hpp"
 #include "physics/momentum_equation.hpp"
 #include "physics/wetted_area_summation.hpp"
@@ -20,17 +21,7 @@ namespace swesph {
 namespace {
 
 // A still lake up to surface_m on a channel of length_m, count uniformly spaced particles, walls at both ends.
-Scene lake(double length_m, double surface_m, int count) {
-  Scene s;
-  s.name = "rates_lake";
-  s.duration_s = 1.0;
-  s.channel.length_m = length_m;
-  s.initial.type = InitialStateType::LakeAtRest;
-  s.initial.surface_elevation_m = surface_m;
-  s.particles.count = count;
-  s.particles.spacing = ParticleSpacing::Uniform;
-  return s;
-}
+Scene lake(double length_m, double surface_m, int count) { return testing::lake_scene(length_m, surface_m, count); }
 
 // The step scene of the lake-at-rest case: 20 m, 1 m step at 10 m, surface 4 m, 400 uniform particles.
 Scene lake_over_step(SurfaceGradient form) {
@@ -44,16 +35,7 @@ Scene lake_over_step(SurfaceGradient form) {
 
 // A dam break: upstream_m deep for x < dam_m, downstream_m beyond, graded spacing (the default).
 Scene dam_break(double length_m, double dam_m, double upstream_m, double downstream_m, int count) {
-  Scene s;
-  s.name = "rates_dam_break";
-  s.duration_s = 1.0;
-  s.channel.length_m = length_m;
-  s.initial.type = InitialStateType::DamBreak;
-  s.initial.dam_position_m = dam_m;
-  s.initial.upstream_depth_m = upstream_m;
-  s.initial.downstream_depth_m = downstream_m;
-  s.particles.count = count;
-  return s;
+  return testing::dam_break_scene(length_m, dam_m, upstream_m, downstream_m, count);
 }
 
 double max_abs_acceleration(const Simulation& sim) { return sim.particles().acceleration_m_per_s2.abs().maxCoeff(); }

@@ -2,6 +2,7 @@
 // hit exactly, Manning friction slows a current without reversing it (and integrates du/dt = -k u^2 exactly where the
 // flow is uniform), and a run that blows up throws an InstabilityError that says when and where.
 #include "core/simulation.hpp"
+#include "support/scenes.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,16 +14,9 @@
 namespace swesph {
 namespace {
 
+// A dam break with Monaghan viscosity (alpha 1), as the shipped cases run.
 Scene dam_break(double length_m, double dam_m, double upstream_m, double downstream_m, int count, double duration_s) {
-  Scene s;
-  s.name = "simulation_dam_break";
-  s.duration_s = duration_s;
-  s.channel.length_m = length_m;
-  s.initial.type = InitialStateType::DamBreak;
-  s.initial.dam_position_m = dam_m;
-  s.initial.upstream_depth_m = upstream_m;
-  s.initial.downstream_depth_m = downstream_m;
-  s.particles.count = count;
+  Scene s = testing::dam_break_scene(length_m, dam_m, upstream_m, downstream_m, count, duration_s);
   s.viscosity = ViscositySpec{1.0, 0.0};
   return s;
 }
@@ -92,14 +86,7 @@ TEST(Simulation, LandsExactlyOnOutputTime) {
 struct FrictionRun {
   static constexpr double kDepth = 0.2, kManning = 0.05, kLength = 100.0;
   Scene scene() const {
-    Scene s;
-    s.name = "friction_current";
-    s.duration_s = 5.0;
-    s.channel.length_m = kLength;
-    s.initial.type = InitialStateType::LakeAtRest;
-    s.initial.surface_elevation_m = kDepth;
-    s.particles.count = 500;
-    s.particles.spacing = ParticleSpacing::Uniform;
+    Scene s = testing::lake_scene(kLength, kDepth, 500, 5.0);
     s.friction = FrictionSpec{kManning, 1e-3};
     return s;
   }

@@ -1,0 +1,38 @@
+// Scenes built in code for tests: a dam break and a lake at rest, frictionless, no viscosity, walls at both ends;
+// tests add what they need.
+#pragma once
+#include <string>
+
+#include "scene/scene.hpp"
+
+namespace swesph::testing {
+
+// upstream_m deep for x < dam_m, downstream_m beyond (0 = dry), count particles at the default (graded) spacing.
+inline Scene dam_break_scene(double length_m, double dam_m, double upstream_m, double downstream_m, int count,
+                             double duration_s = 1.0) {
+  Scene s;
+  s.name = "test_dam_break";
+  s.duration_s = duration_s;
+  s.channel.length_m = length_m;
+  s.initial.type = InitialStateType::DamBreak;
+  s.initial.dam_position_m = dam_m;
+  s.initial.upstream_depth_m = upstream_m;
+  s.initial.downstream_depth_m = downstream_m;
+  s.particles.count = count;
+  return s;
+}
+
+// Still water up to surface_m, count uniformly spaced particles (the still-water lattice).
+inline Scene lake_scene(double length_m, double surface_m, int count, double duration_s = 1.0) {
+  Scene s;
+  s.name = "test_lake";
+  s.duration_s = duration_s;
+  s.channel.length_m = length_m;
+  s.initial.type = InitialStateType::LakeAtRest;
+  s.initial.surface_elevation_m = surface_m;
+  s.particles.count = count;
+  s.particles.spacing = ParticleSpacing::Uniform;
+  return s;
+}
+
+}  // namespace swesph::testing
