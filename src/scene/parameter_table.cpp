@@ -83,7 +83,7 @@ std::vector<ParameterSpec> build_parameters() {
       {.path = "particles.count", .kind = K::Integer, .unit = "-", .required = true, .range = at_least(10),
        .rule = "each wet reach must hold at least one particle",
        .description = "number of fluid particles at t = 0"},
-      {.path = "particles.spacing", .kind = K::Choice, .unit = "", .default_text = "graded",
+      {.path = "particles.spacing", .kind = K::Choice, .unit = "", .default_text = "equal_volume",
        .choices = {"equal_volume", "graded", "uniform"},
        .description = "initial placement: equal particle volumes (spacing ~ 1/depth), graded (spacing ~ "
                       "1/sqrt(depth)), or uniform spacing"},

@@ -57,7 +57,7 @@ inline double spacing_exponent(ParticleSpacing spacing) {
 
 struct ParticleSpec {
   int count = 0;
-  ParticleSpacing spacing = ParticleSpacing::Graded;
+  ParticleSpacing spacing = ParticleSpacing::EqualVolume;
   double smoothing_ratio = 1.0;  // smoothing length / particle spacing
   KernelType kernel = KernelType::CubicSpline;
 };

@@ -52,9 +52,9 @@ void expect_no_worse(const Recorded& recorded) {
 constexpr double kNoShock = std::numeric_limits<double>::quiet_NaN();
 
 TEST(AccuracyRegression, WetDamBreaksAt2000Particles) {
-  expect_no_worse({"dam_break_wet_0.1", {"particles.count=2000"}, 6.0, 0.0112, 0.0180, +0.0026});
-  expect_no_worse({"dam_break_wet_0.25", {"particles.count=2000"}, 6.0, 0.0077, 0.0088, -0.0200});
-  expect_no_worse({"dam_break_wet_0.5", {"particles.count=2000"}, 6.0, 0.0062, 0.0061, +0.0217});
+  expect_no_worse({"dam_break_wet_0.1", {"particles.count=2000"}, 6.0, 0.0269, 0.0480, +0.0480});
+  expect_no_worse({"dam_break_wet_0.25", {"particles.count=2000"}, 6.0, 0.0126, 0.0100, -0.0018});
+  expect_no_worse({"dam_break_wet_0.5", {"particles.count=2000"}, 6.0, 0.0056, 0.0060, -0.0002});
 }
 
 TEST(AccuracyRegression, DryBedAtEveryOutputTime) {

@@ -95,7 +95,7 @@ TEST(CaseFile, AbsentOptionalKeysTakeTheirDefaults) {
   EXPECT_EQ(scene.channel.left, BoundaryType::Wall);
   EXPECT_EQ(scene.channel.right, BoundaryType::Wall);
   EXPECT_EQ(scene.bed.shape, BedShape::Flat);  // no [bed] table: flat bed at 0
-  EXPECT_EQ(scene.particles.spacing, ParticleSpacing::Graded);
+  EXPECT_EQ(scene.particles.spacing, ParticleSpacing::EqualVolume);
   EXPECT_DOUBLE_EQ(scene.particles.smoothing_ratio, 1.0);
   EXPECT_EQ(scene.particles.kernel, KernelType::CubicSpline);
   EXPECT_DOUBLE_EQ(scene.numerics.depth_tolerance, 1e-12);
