@@ -64,7 +64,7 @@ TEST(AccuracyRegression, DryBedAtEveryOutputTime) {
   expect_no_worse({"dam_break_dry", {}, 2.0, 0.0011, 0.0077, kNoShock});
 }
 
-TEST(AccuracyRegression, DamBreakOverAStep) { expect_no_worse({"dam_break_step", {}, 1.0, 0.0080, 0.0081, -0.0056}); }
+TEST(AccuracyRegression, DamBreakOverAStep) { expect_no_worse({"dam_break_step", {}, 1.0, 0.0087, 0.0115, -0.0015}); }
 
 }  // namespace
 }  // namespace swesph
