@@ -56,13 +56,13 @@ RecordReport compare(const Simulation& sim, const SceneReference& ref, const Sce
     r.exact_shock_position_m = ref.shock_position_m(r.time_s);
   }
   if (scene.initial.type == InitialStateType::DamBreak && scene.initial.downstream_depth_m == 0.0) {
-    // Both fronts by the same definition: where the depth falls to the dry threshold.
+    // Both fronts by the same definition, on the output grid: where the depth falls to the dry threshold.
     std::vector<double> exact_depth(chainage.size());
     for (std::size_t k = 0; k < chainage.size(); ++k) exact_depth[k] = ref.solution->at(chainage[k], r.time_s).depth_m;
     // Once the exact front has left through the end there is no front to compare.
     const double exact_front = front_position_m(chainage, exact_depth, dry);
     if (exact_front < chainage.back()) {
-      r.front_position_m = front_position_m(span_of(p.position_m), span_of(p.depth_m), dry);
+      r.front_position_m = front_position_m(chainage, grid.water_depth_m, dry);
       r.exact_front_position_m = exact_front;
     }
   }
