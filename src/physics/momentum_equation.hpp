@@ -2,8 +2,9 @@
 // eta = d + z. Friction is applied semi-implicitly by the integrator (manning_friction.hpp); this file
 // gives the explicit rates. Surface gradient, three forms (numerics.surface_gradient):
 //   surface_datum (default): the momentum-conserving SPH pressure form (Rodriguez-Paz & Bonet 2005,
-//     grad-h) with each neighbour's water column measured from i's own bed, m_ij = V_j + (V_j/A_j) B (z_j - z_i),
-//     the same masses as the depth summation (wetted_area_summation.hpp), P = g I1(A):
+//     grad-h) with each neighbour's water column measured from i's own bed,
+//     m_ij = max(0, V_j + (V_j/A_j) B (z_j - z_i)), the same masses as the depth summation
+//     (wetted_area_summation.hpp), P = g I1(A):
 //       a_i = -sum_j m_ij [ P_i/(Omega_i A_i^2) W'_ij(l_i) + P_j/(Omega_j A_j^2) W'_ij(l_j) ]  ~ -g eta'
 //     Over a flat bed m_ij = V_j: exactly momentum-conserving. In still water on a uniform lattice
 //     m_ij = B (eta - z_i) dx is the same for every neighbour j, so the sum vanishes by symmetry: exactly
