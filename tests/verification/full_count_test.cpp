@@ -46,6 +46,8 @@ class FullCount : public testing::ScratchDirectoryTest {
     EXPECT_DOUBLE_EQ(record.time_s, 6.0);
     ASSERT_TRUE(record.at_particles && record.shock_position_m && record.exact_shock_position_m);
     EXPECT_LT(record.at_particles->paper_l2_depth, kPaperL2WetBed);
+    // The goal at the paper's count: half the paper's norm, at the particles.
+    EXPECT_LT(record.at_particles->paper_l2_depth, 0.5 * kPaperL2WetBed);
     EXPECT_LT(std::abs(*record.shock_position_m - *record.exact_shock_position_m), kShockTolerance_m)
         << "shock at " << *record.shock_position_m << " m, exact " << *record.exact_shock_position_m << " m";
   }
