@@ -16,21 +16,8 @@ namespace {
 std::span<const double> span_of(const Eigen::ArrayXd& a) { return {a.data(), static_cast<std::size_t>(a.size())}; }
 
 // The particles and their ghosts, so that sums near either end see water beyond it.
-struct CloudColumns {
-  NeighbourCloud cloud;
-  std::vector<double> depth_m;
-  ParticleView view() const {
-    return {cloud.position_m,         cloud.volume,           depth_m,
-            cloud.smoothing_length_m, cloud.velocity_m_per_s, cloud.bed_elevation_m};
-  }
-};
-
-CloudColumns cloud_of(const Simulation& sim) {
-  CloudColumns c{sim.neighbour_cloud(), {}};
-  c.depth_m.resize(c.cloud.size());
-  for (std::size_t k = 0; k < c.cloud.size(); ++k)
-    c.depth_m[k] = sim.section().depth_m(c.cloud.wetted_area[k], c.cloud.position_m[k]);
-  return c;
+ParticleView view_of(const NeighbourCloud& c) {
+  return {c.position_m, c.volume, c.depth_m, c.smoothing_length_m, c.velocity_m_per_s, c.bed_elevation_m};
 }
 
 RecordReport compare(const Simulation& sim, const SceneReference& ref, const SceneReference& alternative,
@@ -114,9 +101,9 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
   try {
     for (double t : times) {
       if (t > sim.time_s()) sim.advance_to(t);
-      const CloudColumns cloud = cloud_of(sim);
+      const NeighbourCloud cloud = sim.neighbour_cloud();
       const ProfileFields grid =
-          interpolate_profile(chainage, cloud.view(), scene.numerics.dry_depth_m, bed, width, scene.particles.kernel);
+          interpolate_profile(chainage, view_of(cloud), scene.numerics.dry_depth_m, bed, width, scene.particles.kernel);
       writer.write_record(sim.time_s(), grid);
       report.records.push_back(compare(sim, ref, alternative, chainage, grid));
     }

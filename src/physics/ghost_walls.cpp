@@ -78,6 +78,7 @@ void refresh_ghost_fields(NeighbourCloud& c, const ParticleSet& p) {
   };
   fill(c.velocity_m_per_s, p.velocity_m_per_s, true);
   fill(c.wetted_area, p.wetted_area, false);
+  fill(c.depth_m, p.depth_m, false);
   fill(c.smoothing_length_m, p.smoothing_length_m, false);
   fill(c.grad_h_omega, p.grad_h_omega, false);
   fill(c.bed_elevation_m, p.bed_elevation_m, false);

@@ -1,5 +1,5 @@
 // Ghost-particle walls: each real particle near a wall at x_w is mirrored to x_g = 2 x_w - x_i with
-// u_g = -u_i (the wall-normal velocity reverses); volume, wetted area, smoothing length, grad-h factor
+// u_g = -u_i (the wall-normal velocity reverses); volume, wetted area, depth, smoothing length, grad-h factor
 // and bed elevation are copied. Ghosts take part in every sum and are never integrated. At an open end
 // (free outfall) the ghosts instead continue the flow: translated copies, velocity kept.
 // The result is the "neighbour cloud": left ghosts, the real particles, right ghosts, in ascending
@@ -12,7 +12,7 @@
 namespace swesph {
 
 struct NeighbourCloud {
-  std::vector<double> position_m, velocity_m_per_s, volume, wetted_area, smoothing_length_m, grad_h_omega,
+  std::vector<double> position_m, velocity_m_per_s, volume, wetted_area, depth_m, smoothing_length_m, grad_h_omega,
       bed_elevation_m;
   std::vector<std::size_t> source;    // the real particle each cloud entry is (or mirrors)
   std::vector<double> velocity_sign;  // +1 for real particles, -1 for ghosts

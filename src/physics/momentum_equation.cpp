@@ -19,7 +19,7 @@ void accelerations(K kernel, ParticleSet& p, const NeighbourCloud& c, const Cros
   std::vector<double> pressure_factor(n), wave_speed(n), inverse_length(n), surface(n), spacing(n);
   for (std::size_t j = 0; j < n; ++j) {
     const double area = c.wetted_area[j];
-    const double depth = section.depth_m(area, c.position_m[j]);
+    const double depth = c.depth_m[j];
     pressure_factor[j] = g * section.hydrostatic_thrust_m3(depth, c.position_m[j]) / (c.grad_h_omega[j] * area * area);
     wave_speed[j] = std::sqrt(g * depth);
     inverse_length[j] = 1.0 / c.smoothing_length_m[j];

@@ -94,6 +94,7 @@ TEST(GhostWalls, MirrorPositionsAndReverseVelocity) {
       EXPECT_EQ(c.velocity_m_per_s[k], (ghost ? -1.0 : 1.0) * p.velocity_m_per_s[s]) << "entry " << k;
       EXPECT_EQ(c.volume[k], p.volume[s]) << "entry " << k;
       EXPECT_EQ(c.wetted_area[k], p.wetted_area[s]) << "entry " << k;
+      EXPECT_EQ(c.depth_m[k], p.depth_m[s]) << "entry " << k;
       EXPECT_EQ(c.smoothing_length_m[k], p.smoothing_length_m[s]) << "entry " << k;
       EXPECT_EQ(c.grad_h_omega[k], p.grad_h_omega[s]) << "entry " << k;
       EXPECT_EQ(c.bed_elevation_m[k], p.bed_elevation_m[s]) << "entry " << k;
