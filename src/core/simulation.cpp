@@ -63,15 +63,19 @@ void Simulation::compute_rates() {
                         MomentumTerms{scene_.gravity_m_per_s2, scene_.viscosity, scene_.numerics.surface_gradient});
 }
 
+double Simulation::crossing_time_s(Eigen::Index i) const {
+  const double speed =
+      std::sqrt(scene_.gravity_m_per_s2 * particles_.depth_m[i]) + std::abs(particles_.velocity_m_per_s[i]);
+  return particles_.smoothing_length_m[i] / speed;
+}
+
 Eigen::Index Simulation::time_step_limiting_particle() const {
-  double dt = std::numeric_limits<double>::infinity();
   Eigen::Index limiting = 0;
-  const double g = scene_.gravity_m_per_s2;
-  for (Eigen::Index i = 0; i < particles_.depth_m.size(); ++i) {
-    const double speed = std::sqrt(g * particles_.depth_m[i]) + std::abs(particles_.velocity_m_per_s[i]);
-    const double local = particles_.smoothing_length_m[i] / speed;
-    if (local < dt) {
-      dt = local;
+  double shortest = crossing_time_s(0);
+  for (Eigen::Index i = 1; i < particles_.depth_m.size(); ++i) {
+    const double time = crossing_time_s(i);
+    if (time < shortest) {
+      shortest = time;
       limiting = i;
     }
   }
@@ -79,10 +83,7 @@ Eigen::Index Simulation::time_step_limiting_particle() const {
 }
 
 double Simulation::stable_time_step_s() const {
-  const Eigen::Index i = time_step_limiting_particle();
-  const double speed =
-      std::sqrt(scene_.gravity_m_per_s2 * particles_.depth_m[i]) + std::abs(particles_.velocity_m_per_s[i]);
-  return scene_.numerics.cfl * particles_.smoothing_length_m[i] / speed;
+  return scene_.numerics.cfl * crossing_time_s(time_step_limiting_particle());
 }
 
 void Simulation::step(double dt) {

@@ -64,10 +64,11 @@ class Simulation {
   double stable_time_step_s() const;
   // The particles with their ghosts (sorted, ghost fields filled), as the sums see them: for output.
   NeighbourCloud neighbour_cloud() const;
-  Eigen::Index time_step_limiting_particle() const;  // the particle with the smallest l/(c + |u|)
+  Eigen::Index time_step_limiting_particle() const;  // the particle with the smallest crossing time
 
  private:
   WallSet walls() const;  // walls mirrored, free outfalls extended
+  double crossing_time_s(Eigen::Index i) const;  // l_i / (c_i + |u_i|): a wave's time to cross the kernel
   void step(double dt);
   void remove_outflow();
   void check_state() const;
