@@ -7,30 +7,32 @@
 
 namespace swesph::testing {
 
-// upstream_m deep for x < dam_m, downstream_m beyond (0 = dry), count particles at the default (graded) spacing.
-inline Scene dam_break_scene(double length_m, double dam_m, double upstream_m, double downstream_m, int count,
-                             double duration_s = 1.0) {
+// The part every test scene shares: a name, a duration, a channel walled at both ends, a particle count.
+inline Scene base_scene(const std::string& name, double length_m, int count, double duration_s) {
   Scene s;
-  s.name = "test_dam_break";
+  s.name = name;
   s.duration_s = duration_s;
   s.channel.length_m = length_m;
+  s.particles.count = count;
+  return s;
+}
+
+// upstream_m deep for x < dam_m, downstream_m beyond (0 = dry), count particles at the default spacing.
+inline Scene dam_break_scene(double length_m, double dam_m, double upstream_m, double downstream_m, int count,
+                             double duration_s = 1.0) {
+  Scene s = base_scene("test_dam_break", length_m, count, duration_s);
   s.initial.type = InitialStateType::DamBreak;
   s.initial.dam_position_m = dam_m;
   s.initial.upstream_depth_m = upstream_m;
   s.initial.downstream_depth_m = downstream_m;
-  s.particles.count = count;
   return s;
 }
 
 // Still water up to surface_m, count uniformly spaced particles (the still-water lattice).
 inline Scene lake_scene(double length_m, double surface_m, int count, double duration_s = 1.0) {
-  Scene s;
-  s.name = "test_lake";
-  s.duration_s = duration_s;
-  s.channel.length_m = length_m;
+  Scene s = base_scene("test_lake", length_m, count, duration_s);
   s.initial.type = InitialStateType::LakeAtRest;
   s.initial.surface_elevation_m = surface_m;
-  s.particles.count = count;
   s.particles.spacing = ParticleSpacing::Uniform;
   return s;
 }

@@ -33,7 +33,7 @@ Scene lake_over_step(SurfaceGradient form) {
   return s;
 }
 
-// A dam break: upstream_m deep for x < dam_m, downstream_m beyond, graded spacing (the default).
+// A dam break: upstream_m deep for x < dam_m, downstream_m beyond, the default (equal-volume) spacing.
 Scene dam_break(double length_m, double dam_m, double upstream_m, double downstream_m, int count) {
   return testing::dam_break_scene(length_m, dam_m, upstream_m, downstream_m, count);
 }
