@@ -9,9 +9,35 @@ namespace swesph {
 
 std::function<double(double)> initial_depth_profile(const Scene& scene, const std::function<double(double)>& bed) {
   const InitialSpec init = scene.initial;
-  if (init.type == InitialStateType::LakeAtRest)
-    return [init, bed](double x) { return std::max(0.0, init.surface_elevation_m - bed(x)); };
+  switch (init.type) {
+    case InitialStateType::LakeAtRest:
+    case InitialStateType::FlatSurfaceFlow:
+      return [init, bed](double x) { return std::max(0.0, init.surface_elevation_m - bed(x)); };
+    case InitialStateType::UniformDepthFlow:
+      return [init](double) { return init.depth_m; };
+    case InitialStateType::DamBreak:
+      break;
+  }
   return [init](double x) { return x < init.dam_position_m ? init.upstream_depth_m : init.downstream_depth_m; };
+}
+
+std::function<double(double)> initial_velocity_profile(const Scene& scene, const CrossSection& section,
+                                                       const std::function<double(double)>& target_depth) {
+  const InitialSpec init = scene.initial;
+  switch (init.type) {
+    case InitialStateType::LakeAtRest:
+      return [](double) { return 0.0; };
+    case InitialStateType::FlatSurfaceFlow:
+    case InitialStateType::UniformDepthFlow:
+      return [init, &section, target_depth](double x) {
+        return init.discharge_m3_per_s / section.area_m2(target_depth(x), x);
+      };
+    case InitialStateType::DamBreak:
+      break;
+  }
+  return [init](double x) {
+    return x < init.dam_position_m ? init.upstream_velocity_m_per_s : init.downstream_velocity_m_per_s;
+  };
 }
 
 ParticleSet place_particles(const Scene& scene, const CrossSection& section,

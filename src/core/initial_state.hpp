@@ -20,7 +20,11 @@ namespace swesph {
 // Target depth of the initial state at x (m), 0 where dry.
 std::function<double(double)> initial_depth_profile(const Scene& scene, const std::function<double(double)>& bed);
 
-// Places scene.particles.count particles over the wet part of the channel.
+// Initial velocity at x (m/s): the dam break's two reaches, or discharge / area for the flowing states.
+std::function<double(double)> initial_velocity_profile(const Scene& scene, const CrossSection& section,
+                                                       const std::function<double(double)>& target_depth);
+
+// Places scene.particles.count particles over the wet part of the channel, at rest; the caller sets velocities.
 ParticleSet place_particles(const Scene& scene, const CrossSection& section,
                             const std::function<double(double)>& target_depth,
                             const std::function<double(double)>& bed);

@@ -26,6 +26,9 @@ class ParticleSet {
   Eigen::ArrayXd& register_column(const std::string& name);
   Eigen::ArrayXd& column(const std::string& name);
   bool has_column(const std::string& name) const { return extra_.count(name) != 0; }
+  // Append particle `index` of `other`: every core column, and each registered column both sets have (the
+  // others start at zero). How a buffer particle becomes fluid (core/open_end_buffer.hpp).
+  void append_from(const ParticleSet& other, std::size_t index);
   // Remove the particles whose flag is true, keeping the order of the others.
   void erase(const std::vector<bool>& remove);
   // New order: particle k of the result is particle permutation[k] of the old set.

@@ -116,7 +116,9 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
   report.final_particles = p.size();
   report.steps = sim.stats().steps;
   report.final_volume = sim.ledger().current;
-  report.outflow_volume = sim.ledger().outflow;
+  report.inflow_volume = sim.ledger().inflow();
+  report.outflow_volume = sim.ledger().outflow();
+  report.ledger = sim.ledger();
   report.relative_volume_imbalance = sim.ledger().relative_imbalance();
   const RunStats& stats = sim.stats();
   report.min_time_step_s = stats.min_dt_s;
@@ -140,8 +142,16 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
 std::string format_report(const RunReport& r) {
   std::string s = fmt::format("scene {}: {} particles ({} at the end), {} steps, wall time {:.3f} s\n", r.scene_name,
                               r.initial_particles, r.final_particles, r.steps, r.wall_time_s);
-  s += fmt::format("volume: initial {:.10g}, now {:.10g}, out {:.6g}; (now + out - initial)/initial = {:.2e}\n",
-                   r.initial_volume, r.final_volume, r.outflow_volume, r.relative_volume_imbalance);
+  s += fmt::format(
+      "volume: initial {:.10g}, in {:.10g}, out {:.10g}, now {:.10g}; (now + out - initial - in)/(initial + in) = "
+      "{:.2e}\n",
+      r.initial_volume, r.inflow_volume, r.outflow_volume, r.final_volume, r.relative_volume_imbalance);
+  const auto end_line = [](const char* name, const EndCrossings& e) {
+    return fmt::format("  {}: in {:.10g} ({} particles), out {:.10g} ({} particles)\n", name, e.inflow_volume,
+                       e.particles_in, e.outflow_volume, e.particles_out);
+  };
+  if (r.inflow_volume > 0.0 || r.outflow_volume > 0.0)
+    s += end_line("x = 0     ", r.ledger.left) + end_line("x = length", r.ledger.right);
   s += fmt::format(
       "time step {:.3g} .. {:.3g} s; depth iterations {:.2f} per particle-step, {:.2f} passes per step; "
       "max |u| {:.3e} m/s\n",

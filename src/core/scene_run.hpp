@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/simulation.hpp"
 #include "reference/error_norms.hpp"
 #include "scene/scene.hpp"
 
@@ -25,7 +26,9 @@ struct RunReport {
   std::size_t initial_particles = 0, final_particles = 0, grid_points = 0;
   long long steps = 0;
   double wall_time_s = 0.0;
-  double initial_volume = 0.0, final_volume = 0.0, outflow_volume = 0.0, relative_volume_imbalance = 0.0;
+  double initial_volume = 0.0, final_volume = 0.0, inflow_volume = 0.0, outflow_volume = 0.0,
+         relative_volume_imbalance = 0.0;
+  VolumeLedger ledger;  // per end
   double newton_iterations_per_particle_step = 0.0, summation_passes_per_step = 0.0;
   double min_time_step_s = 0.0, max_time_step_s = 0.0;
   long long capped_particle_steps = 0, unconverged_summations = 0;

@@ -19,9 +19,25 @@ Simulation::Simulation(Scene scene)
   summation_.relative_tolerance = scene_.numerics.depth_tolerance;
   summation_.max_iterations = scene_.numerics.max_depth_iterations;
   const auto bed = [this](double x) { return bathymetry_.elevation_m(x); };
-  particles_ = place_particles(scene_, *section_, initial_depth_profile(scene_, bed), bed);
+  const auto depth = initial_depth_profile(scene_, bed);
+  particles_ = place_particles(scene_, *section_, depth, bed);
+  const auto velocity = initial_velocity_profile(scene_, *section_, depth);
+  for (Eigen::Index i = 0; i < particles_.position_m.size(); ++i)
+    particles_.velocity_m_per_s[i] = velocity(particles_.position_m[i]);
   // Each particle's initial smoothing length: the reference for the smoothing-length cap.
   particles_.register_column("reference_length_m") = particles_.smoothing_length_m;
+  const auto open_buffer = [&](BoundaryType type, EndSide side, std::optional<OpenEndBuffer>& buffer,
+                               double& incoming) {
+    if (type != BoundaryType::Open) return;
+    const Eigen::Index end = side == EndSide::Left ? 0 : particles_.position_m.size() - 1;
+    buffer.emplace(side, side == EndSide::Left ? 0.0 : scene_.channel.length_m, particles_.volume[end],
+                   scene_.particles.smoothing_ratio);
+    const EndState inside = interior_state(particles_, side, buffer->end_position_m(), kernel_);
+    incoming = riemann_invariant(inside, -outward_normal(side), scene_.gravity_m_per_s2);
+  };
+  open_buffer(scene_.channel.left, EndSide::Left, left_buffer_, left_incoming_invariant_);
+  open_buffer(scene_.channel.right, EndSide::Right, right_buffer_, right_incoming_invariant_);
+  update_open_ends();
   compute_rates();
   ledger_.initial = ledger_.current = total_volume();
 }
@@ -33,8 +49,41 @@ double Simulation::total_volume() const {
 }
 
 WallSet Simulation::walls() const {
-  const auto end = [](BoundaryType b) { return b == BoundaryType::Wall ? EndGhosts::Mirror : EndGhosts::Extend; };
-  return {end(scene_.channel.left), end(scene_.channel.right), scene_.channel.length_m};
+  const auto end = [](BoundaryType b) {
+    switch (b) {
+      case BoundaryType::Wall:
+        return EndGhosts::Mirror;
+      case BoundaryType::FreeOutfall:
+        return EndGhosts::Extend;
+      case BoundaryType::Open:
+        break;
+    }
+    return EndGhosts::Buffer;
+  };
+  WallSet walls{end(scene_.channel.left), end(scene_.channel.right), scene_.channel.length_m};
+  if (left_buffer_) walls.left_buffer = &left_buffer_->particles();
+  if (right_buffer_) walls.right_buffer = &right_buffer_->particles();
+  return walls;
+}
+
+const OpenEndBuffer* Simulation::buffer(EndSide side) const {
+  const auto& b = side == EndSide::Left ? left_buffer_ : right_buffer_;
+  return b ? &*b : nullptr;
+}
+
+void Simulation::update_open_ends() {
+  for (auto* b : {&left_buffer_, &right_buffer_}) {
+    if (!*b) continue;
+    OpenEndBuffer& buffer = **b;
+    const EndSide side = buffer.side();
+    const OpenEndSpec& spec = side == EndSide::Left ? scene_.channel.left_end : scene_.channel.right_end;
+    const double incoming = side == EndSide::Left ? left_incoming_invariant_ : right_incoming_invariant_;
+    const EndState inside = interior_state(particles_, side, buffer.end_position_m(), kernel_);
+    const EndCondition condition =
+        open_end_condition(spec, side, inside, incoming, time_s_, section_->top_width_m(0.0, buffer.end_position_m()),
+                           scene_.gravity_m_per_s2, scene_.numerics.dry_depth_m);
+    buffer.update(condition, particles_, *section_, bathymetry_);
+  }
 }
 
 NeighbourCloud Simulation::neighbour_cloud() const {
@@ -49,7 +98,6 @@ void Simulation::compute_rates() {
   // bed-coupled summation (wetted_area_summation.hpp). The bed-gradient form is the textbook plain sum.
   const bool bed_coupled =
       scene_.numerics.surface_gradient != SurfaceGradient::BedGradient && scene_.bed.shape != BedShape::Flat;
-  if (bed_coupled) refresh_ghost_fields(cloud, particles_);  // the previous areas start the iteration
   const SummationStats s = sum_wetted_area(particles_, cloud, kernel_, *section_,
                                            particles_.column("reference_length_m"), summation_, bed_coupled);
   stats_.summation_passes += s.passes;
@@ -94,10 +142,21 @@ void Simulation::step(double dt) {
   };
   kick();
   p.position_m += dt * p.velocity_m_per_s;
+  remove_outflow();
+  for (auto* b : {&left_buffer_, &right_buffer_}) {
+    if (!*b) continue;
+    (*b)->drift(dt);
+    const auto before = static_cast<Eigen::Index>(p.size());
+    (*b)->exchange(p, (*b)->side() == EndSide::Left ? ledger_.left : ledger_.right);
+    // Particles that entered from the buffer come last: their own smoothing length is the reference for the cap.
+    Eigen::ArrayXd& reference_length = p.column("reference_length_m");
+    for (Eigen::Index i = before; i < reference_length.size(); ++i)
+      if (reference_length[i] == 0.0) reference_length[i] = p.smoothing_length_m[i];
+  }
   for (Eigen::Index i = 0; i < p.position_m.size(); ++i)
     p.bed_elevation_m[i] = bathymetry_.elevation_m(p.position_m[i]);
-  remove_outflow();
   p.sort_by_position();
+  update_open_ends();
   compute_rates();
   kick();
   time_s_ += dt;
@@ -116,7 +175,9 @@ void Simulation::remove_outflow() {
                      (scene_.channel.left == BoundaryType::FreeOutfall && x < 0.0);
     if (out) {
       leaving[i] = any = true;
-      ledger_.outflow += particles_.volume[static_cast<Eigen::Index>(i)];
+      EndCrossings& end = x < 0.0 ? ledger_.left : ledger_.right;
+      end.outflow_volume += particles_.volume[static_cast<Eigen::Index>(i)];
+      ++end.particles_out;
       ++stats_.particles_removed;
     }
   }

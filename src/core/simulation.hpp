@@ -3,7 +3,9 @@
 //   dt = CFL * min_i l_i / (c_i + |u_i|),  c = sqrt(g d),
 // shortened to land exactly on output times. Rates (depth summation, accelerations) are computed by
 // compute_rates(), a function of the particle state only; friction is applied semi-implicitly at each
-// half kick. A free-outfall end removes the particles that leave and books their volume.
+// half kick. A free-outfall end removes the particles that leave and books their volume; an open end exchanges
+// particles with its buffer (core/open_end_buffer.hpp) under the condition its flow regime allows
+// (physics/open_boundary.hpp).
 #pragma once
 #include <functional>
 #include <memory>
@@ -11,6 +13,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/open_end_buffer.hpp"
 #include "core/particle_set.hpp"
 #include "physics/bathymetry.hpp"
 #include "physics/cross_section.hpp"
@@ -28,11 +31,14 @@ class InstabilityError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// initial + in - out = now, per end and in total; m^3 (m^2 per unit width).
 struct VolumeLedger {
-  double initial = 0.0;  // m^3 (m^2 per unit width)
-  double outflow = 0.0;  // left through open ends
+  double initial = 0.0;
+  EndCrossings left, right;  // x = 0, x = length
   double current = 0.0;
-  double relative_imbalance() const { return (current + outflow - initial) / initial; }
+  double inflow() const { return left.inflow_volume + right.inflow_volume; }
+  double outflow() const { return left.outflow_volume + right.outflow_volume; }
+  double relative_imbalance() const { return (current + outflow() - initial - inflow()) / (initial + inflow()); }
 };
 
 struct RunStats {
@@ -65,12 +71,15 @@ class Simulation {
   // The particles with their ghosts (sorted, ghost fields filled), as the sums see them: for output.
   NeighbourCloud neighbour_cloud() const;
   Eigen::Index time_step_limiting_particle() const;  // the particle with the smallest crossing time
+  // The open end's buffer, or nullptr if that end is not open.
+  const OpenEndBuffer* buffer(EndSide side) const;
 
  private:
   WallSet walls() const;  // walls mirrored, free outfalls extended
   double crossing_time_s(Eigen::Index i) const;  // l_i / (c_i + |u_i|): a wave's time to cross the kernel
   void step(double dt);
   void remove_outflow();
+  void update_open_ends();
   void check_state() const;
   double total_volume() const;
 
@@ -81,6 +90,8 @@ class Simulation {
   std::optional<ManningFriction> friction_;  // absent: frictionless, nothing built
   SummationSettings summation_;
   ParticleSet particles_;
+  std::optional<OpenEndBuffer> left_buffer_, right_buffer_;
+  double left_incoming_invariant_ = 0.0, right_incoming_invariant_ = 0.0;  // R_in at t = 0, for free ends
   double time_s_ = 0.0;
   VolumeLedger ledger_;
   RunStats stats_;

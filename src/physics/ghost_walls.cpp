@@ -31,15 +31,18 @@ std::vector<std::size_t> ghost_sources(const ParticleSet& p, Distance distance_t
 NeighbourCloud build_neighbour_cloud(const ParticleSet& p, const WallSet& walls) {
   const auto x = [&](std::size_t i) { return p.position_m[static_cast<Eigen::Index>(i)]; };
   std::vector<std::size_t> left, right;
-  if (walls.left != EndGhosts::None) left = ghost_sources(p, [&](std::size_t i) { return x(i); });
-  if (walls.right != EndGhosts::None) right = ghost_sources(p, [&](std::size_t i) { return walls.length_m - x(i); });
+  const auto ghosted = [](EndGhosts e) { return e == EndGhosts::Mirror || e == EndGhosts::Extend; };
+  if (ghosted(walls.left)) left = ghost_sources(p, [&](std::size_t i) { return x(i); });
+  if (ghosted(walls.right)) right = ghost_sources(p, [&](std::size_t i) { return walls.length_m - x(i); });
   const auto length_of = [&](std::size_t i) {  // V/A, the stretch of channel a particle stands for (m)
     return p.volume[static_cast<Eigen::Index>(i)] / p.wetted_area[static_cast<Eigen::Index>(i)];
   };
 
   NeighbourCloud c;
   const std::size_t n = p.size();
-  const std::size_t total = left.size() + n + right.size();
+  const auto buffer_size = [](EndGhosts e, const ParticleSet* b) { return e == EndGhosts::Buffer ? b->size() : 0; };
+  const std::size_t total = left.size() + n + right.size() + buffer_size(walls.left, walls.left_buffer) +
+                            buffer_size(walls.right, walls.right_buffer);
   c.source.reserve(total);
   c.position_m.reserve(total);
   c.velocity_sign.reserve(total);
@@ -50,7 +53,22 @@ NeighbourCloud build_neighbour_cloud(const ParticleSet& p, const WallSet& walls)
     c.velocity_sign.push_back(sign);
     c.volume.push_back(p.volume[static_cast<Eigen::Index>(s)]);
   };
-  if (walls.left == EndGhosts::Mirror) {
+  // Buffer entries: every field from the buffer particle (the boundary state).
+  std::vector<std::pair<std::size_t, Eigen::Index>> buffer_entries;  // cloud index, buffer index
+  std::vector<const ParticleSet*> entry_buffers;
+  const auto add_buffer = [&](const ParticleSet& b) {
+    for (Eigen::Index k = 0; k < b.position_m.size(); ++k) {
+      buffer_entries.emplace_back(c.size(), k);
+      entry_buffers.push_back(&b);
+      c.source.push_back(NeighbourCloud::kBufferEntry);
+      c.position_m.push_back(b.position_m[k]);
+      c.velocity_sign.push_back(1.0);
+      c.volume.push_back(b.volume[k]);
+    }
+  };
+  if (walls.left == EndGhosts::Buffer) {
+    add_buffer(*walls.left_buffer);
+  } else if (walls.left == EndGhosts::Mirror) {
     // Mirrors in ascending position: the sources taken in reverse order.
     for (auto s = left.rbegin(); s != left.rend(); ++s) add(*s, -x(*s), -1.0);
   } else if (!left.empty()) {
@@ -61,20 +79,37 @@ NeighbourCloud build_neighbour_cloud(const ParticleSet& p, const WallSet& walls)
   c.first_real = c.size();
   c.real_count = n;
   for (std::size_t i = 0; i < n; ++i) add(i, x(i), 1.0);
-  if (walls.right == EndGhosts::Mirror) {
+  if (walls.right == EndGhosts::Buffer) {
+    add_buffer(*walls.right_buffer);
+  } else if (walls.right == EndGhosts::Mirror) {
     for (auto s = right.rbegin(); s != right.rend(); ++s) add(*s, 2.0 * walls.length_m - x(*s), -1.0);
   } else if (!right.empty()) {
     const double shift = x(right.back()) - x(right.front()) + length_of(right.back());
     for (std::size_t s : right) add(s, x(s) + shift, 1.0);
   }
+  for (auto* field : {&c.velocity_m_per_s, &c.wetted_area, &c.depth_m, &c.smoothing_length_m, &c.grad_h_omega,
+                      &c.bed_elevation_m})
+    field->assign(c.size(), 0.0);
+  for (std::size_t e = 0; e < buffer_entries.size(); ++e) {
+    const auto [k, i] = buffer_entries[e];
+    const ParticleSet& b = *entry_buffers[e];
+    c.velocity_m_per_s[k] = b.velocity_m_per_s[i];
+    c.wetted_area[k] = b.wetted_area[i];
+    c.depth_m[k] = b.depth_m[i];
+    c.smoothing_length_m[k] = b.smoothing_length_m[i];
+    c.grad_h_omega[k] = b.grad_h_omega[i];
+    c.bed_elevation_m[k] = b.bed_elevation_m[i];
+  }
+  refresh_ghost_fields(c, p);  // the particles' current fields, so that the cloud is complete from the start
   return c;
 }
 
 void refresh_ghost_fields(NeighbourCloud& c, const ParticleSet& p) {
   const auto fill = [&](std::vector<double>& out, const Eigen::ArrayXd& column, bool is_velocity) {
-    out.resize(c.size());
-    for (std::size_t k = 0; k < c.size(); ++k)
+    for (std::size_t k = 0; k < c.size(); ++k) {
+      if (c.source[k] == NeighbourCloud::kBufferEntry) continue;
       out[k] = column[static_cast<Eigen::Index>(c.source[k])] * (is_velocity ? c.velocity_sign[k] : 1.0);
+    }
   };
   fill(c.velocity_m_per_s, p.velocity_m_per_s, true);
   fill(c.wetted_area, p.wetted_area, false);

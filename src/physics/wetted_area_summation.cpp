@@ -97,7 +97,8 @@ SummationStats sum_wetted_area(ParticleSet& p, NeighbourCloud& cloud, const Kern
       const auto i = static_cast<Eigen::Index>(k);
       hint = range_within(cloud.position_m, p.position_m[i], kernel_support_factor * p.smoothing_length_m[i], hint);
       active[k] = 0;
-      for (std::size_t j = hint.begin; j < hint.end && !active[k]; ++j) active[k] = changed[cloud.source[j]];
+      for (std::size_t j = hint.begin; j < hint.end && !active[k]; ++j)
+        active[k] = cloud.source[j] != NeighbourCloud::kBufferEntry && changed[cloud.source[j]];
     }
   }
   return stats;

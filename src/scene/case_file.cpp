@@ -17,6 +17,7 @@
 
 #include "scene/default_case.hpp"  // generated from cases/dam_break_wet_0.1.toml
 #include "scene/parameter_table.hpp"
+#include "scene/time_series.hpp"
 
 namespace swesph {
 namespace {
@@ -198,6 +199,14 @@ double lowest_bed(const BedSpec& bed, double length) {
   return lowest;
 }
 
+// Highest bed elevation over [0, length], by the same reasoning.
+double highest_bed(const BedSpec& bed, double length) {
+  double highest = std::max(bed_elevation(bed, 0.0), bed_elevation(bed, length));
+  if (bed.shape == BedShape::Step) highest = std::max({highest, 0.0, bed.step_height_m});
+  if (bed.shape == BedShape::ParabolicBump) highest = std::max(highest, bed_elevation(bed, bed.bump_centre_m));
+  return highest;
+}
+
 // One --set override: the text as typed (for messages) and the parsed value, held in its own small document.
 struct Override {
   std::string text;
@@ -225,9 +234,11 @@ class CaseReader {
         choice("channel.section"), {{"unit_width", SectionType::UnitWidth}, {"rectangular", SectionType::Rectangular}});
     channel.width_m = real("channel.width");
     const std::initializer_list<std::pair<std::string_view, BoundaryType>> boundaries{
-        {"wall", BoundaryType::Wall}, {"free_outfall", BoundaryType::FreeOutfall}};
+        {"wall", BoundaryType::Wall}, {"free_outfall", BoundaryType::FreeOutfall}, {"open", BoundaryType::Open}};
     channel.left = to_enum<BoundaryType>(choice("channel.left_boundary"), boundaries);
     channel.right = to_enum<BoundaryType>(choice("channel.right_boundary"), boundaries);
+    channel.left_end = open_end("left_end");
+    channel.right_end = open_end("right_end");
 
     BedSpec& bed = scene.bed;
     bed.shape = to_enum<BedShape>(
@@ -240,12 +251,19 @@ class CaseReader {
     bed.bump_height_m = real("bed.bump_height");
 
     InitialSpec& initial = scene.initial;
-    initial.type = to_enum<InitialStateType>(choice("initial.type"), {{"dam_break", InitialStateType::DamBreak},
-                                                                      {"lake_at_rest", InitialStateType::LakeAtRest}});
+    initial.type = to_enum<InitialStateType>(choice("initial.type"),
+                                             {{"dam_break", InitialStateType::DamBreak},
+                                              {"lake_at_rest", InitialStateType::LakeAtRest},
+                                              {"flat_surface_flow", InitialStateType::FlatSurfaceFlow},
+                                              {"uniform_depth_flow", InitialStateType::UniformDepthFlow}});
     initial.dam_position_m = real("initial.dam_position");
     initial.upstream_depth_m = real("initial.upstream_depth");
     initial.downstream_depth_m = real("initial.downstream_depth");
+    initial.upstream_velocity_m_per_s = real("initial.upstream_velocity");
+    initial.downstream_velocity_m_per_s = real("initial.downstream_velocity");
     initial.surface_elevation_m = real("initial.surface_elevation");
+    initial.depth_m = real("initial.depth");
+    initial.discharge_m3_per_s = real("initial.discharge");
 
     ParticleSpec& particles = scene.particles;
     particles.count = integer("particles.count");
@@ -274,6 +292,8 @@ class CaseReader {
     if (table_present("friction")) {
       scene.friction = FrictionSpec{real("friction.manning_n"), real("friction.minimum_depth")};
     }
+
+    if (table_present("steady")) scene.steady = SteadySpec{real("steady.window"), real("steady.tolerance")};
 
     scene.output.times_s = reals("output.times");
     scene.output.grid_spacing_m = real("output.grid_spacing");
@@ -397,6 +417,62 @@ class CaseReader {
     });
   }
 
+  // ---- open ends ----------------------------------------------------------------------------------------------
+
+  // A value a case may leave out: present (and applying) or not.
+  std::optional<double> optional_real(std::string_view path) {
+    const ParameterSpec& spec = *find_parameter(path);
+    const toml::node* node = given(spec);
+    if (node == nullptr) return std::nullopt;
+    return number(spec, *node, at_value(path, *node), path);
+  }
+  std::optional<std::string> optional_text(std::string_view path) {
+    if (lookup(path) == nullptr) return std::nullopt;
+    return text(path);
+  }
+
+  // A constant or a series read from CSV (relative to the case file's folder), for `table.quantity`.
+  std::optional<TimeSeries> imposed(std::string_view table, std::string_view quantity, const SeriesRule& rule) {
+    const std::string constant_key = fmt::format("{}.{}", table, quantity);
+    const std::string series_key = constant_key + "_series";
+    const auto constant = optional_real(constant_key);
+    const auto series = optional_text(series_key);
+    if (constant && series) {
+      fail(where_is(series_key), fmt::format("both {} and {} are given; an end takes one: remove one of them",
+                                             constant_key, series_key));
+    }
+    if (constant) return TimeSeries::constant(*constant);
+    if (!series) return std::nullopt;
+    std::filesystem::path file(*series);
+    if (file.is_relative()) file = std::filesystem::path(source_).parent_path() / file;
+    try {
+      return load_time_series(file, quantity, rule);
+    } catch (const CaseError& error) {
+      fail(where_is(series_key), fmt::format("{} = \"{}\": {}", series_key, *series, error.what()));
+    }
+  }
+
+  OpenEndSpec open_end(std::string_view table) {
+    OpenEndSpec end;
+    auto discharge = imposed(table, "discharge", {});
+    auto velocity = imposed(table, "velocity", {});
+    if (discharge && velocity) {
+      fail(where_is(fmt::format("{}.velocity", table)),
+           fmt::format("[{}] gives both a discharge and a velocity; an end imposes at most one flow quantity "
+                       "(and a depth): remove one",
+                       table));
+    }
+    if (discharge) {
+      end.flow = ImposedFlow::Discharge;
+      end.flow_value = std::move(discharge);
+    } else if (velocity) {
+      end.flow = ImposedFlow::Velocity;
+      end.flow_value = std::move(velocity);
+    }
+    end.depth_m = imposed(table, "depth", SeriesRule{0.0, std::nullopt, "m"});
+    return end;
+  }
+
   // ---- values -------------------------------------------------------------------------------------------------
 
   [[nodiscard]] const toml::node* lookup(std::string_view path) const {
@@ -412,19 +488,17 @@ class CaseReader {
   // missing, or a key is given that its condition switches off.
   const toml::node* given(const ParameterSpec& spec) {
     const toml::node* node = lookup(spec.path);
-    const bool applies = !spec.applies_when || choice(spec.applies_when->key) == spec.applies_when->equals;
+    const bool applies = !spec.applies_when || spec.applies_when->holds(choice(spec.applies_when->key));
     if (node != nullptr && !applies) {
       const auto& condition = *spec.applies_when;
       fail(at_value(spec.path, *node),
-           fmt::format("{} applies only if {} = \"{}\" (here {} = \"{}\"); remove it or set {} = \"{}\"", spec.path,
-                       condition.key, condition.equals, condition.key, choice(condition.key), condition.key,
-                       condition.equals));
+           fmt::format("{} applies only if {} (here {} = \"{}\"); remove it or set {} = \"{}\"", spec.path,
+                       condition.text(), condition.key, choice(condition.key), condition.key, condition.first()));
     }
     if (node == nullptr && spec.required && applies) {
       fail(at_table(spec.table()),
            fmt::format("missing required key '{}'{} in [{}]; expected {}{}, allowed: {} ({})", spec.path,
-                       spec.applies_when ? fmt::format(" (required if {} = \"{}\")", spec.applies_when->key,
-                                                       spec.applies_when->equals)
+                       spec.applies_when ? fmt::format(" (required if {})", spec.applies_when->text())
                                          : std::string(),
                        spec.table(), kind_name(spec.kind),
                        spec.unit.empty() || spec.unit == "-" ? std::string() : fmt::format(" in {}", spec.unit),
@@ -554,7 +628,15 @@ class CaseReader {
     if (scene.initial.type == InitialStateType::DamBreak) {
       inside("initial.dam_position", scene.initial.dam_position_m, true);
       check_reaches_hold_particles(scene);
-    } else {
+    } else if (scene.initial.type == InitialStateType::FlatSurfaceFlow) {
+      const double highest = highest_bed(scene.bed, length);
+      if (scene.initial.surface_elevation_m <= highest) {
+        fail(where_is("initial.surface_elevation"),
+             fmt::format("initial.surface_elevation = {} m leaves the bed dry at its highest point ({} m), where a "
+                         "flow has no depth to pass through; allowed: above {} m",
+                         scene.initial.surface_elevation_m, highest, highest));
+      }
+    } else if (scene.initial.type == InitialStateType::LakeAtRest) {
       const double lowest = lowest_bed(scene.bed, length);
       if (scene.initial.surface_elevation_m <= lowest) {
         fail(where_is("initial.surface_elevation"),

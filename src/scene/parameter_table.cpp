@@ -27,7 +27,11 @@ std::vector<ParameterSpec> build_parameters() {
   const Condition step{"bed.shape", "step"};
   const Condition bump{"bed.shape", "parabolic_bump"};
   const Condition dam_break{"initial.type", "dam_break"};
-  const Condition lake{"initial.type", "lake_at_rest"};
+  const Condition flat_surface{"initial.type", "lake_at_rest|flat_surface_flow"};
+  const Condition flowing{"initial.type", "flat_surface_flow|uniform_depth_flow"};
+  const Condition uniform_depth{"initial.type", "uniform_depth_flow"};
+  const Condition left_open{"channel.left_boundary", "open"};
+  const Condition right_open{"channel.right_boundary", "open"};
   using K = ValueKind;
   // One row per parameter reads better than one line per field, so the formatter leaves the rows alone.
   // clang-format off
@@ -48,11 +52,38 @@ std::vector<ParameterSpec> build_parameters() {
       {.path = "channel.width", .kind = K::Real, .unit = "m", .default_number = 1.0, .range = greater_than(0),
        .description = "channel width of a rectangular section (accepted but unused with unit_width)"},
       {.path = "channel.left_boundary", .kind = K::Choice, .unit = "", .default_text = "wall",
-       .choices = {"wall", "free_outfall"},
-       .description = "end at x = 0: reflecting wall, or free outfall (particles leave)"},
+       .choices = {"wall", "free_outfall", "open"},
+       .description = "end at x = 0: reflecting wall, free outfall (particles leave), or open (inflow/outflow "
+                      "buffer, [left_end])"},
       {.path = "channel.right_boundary", .kind = K::Choice, .unit = "", .default_text = "wall",
-       .choices = {"wall", "free_outfall"},
-       .description = "end at x = length: reflecting wall, or free outfall (particles leave)"},
+       .choices = {"wall", "free_outfall", "open"},
+       .description = "end at x = length: reflecting wall, free outfall, or open ([right_end])"},
+      // [left_end]
+      {.path = "left_end.discharge", .kind = K::Real, .unit = "m3 s-1", .applies_when = left_open,
+       .description = "imposed discharge at x = 0, positive in +x (m2 s-1 per unit width)", .when_absent = "not imposed"},
+      {.path = "left_end.discharge_series", .kind = K::Text, .unit = "", .applies_when = left_open,
+       .rule = "a CSV file with columns time (s) and discharge", .description = "imposed discharge as a hydrograph", .when_absent = "not imposed"},
+      {.path = "left_end.velocity", .kind = K::Real, .unit = "m s-1", .applies_when = left_open,
+       .description = "imposed velocity at x = 0, positive in +x", .when_absent = "not imposed"},
+      {.path = "left_end.velocity_series", .kind = K::Text, .unit = "", .applies_when = left_open,
+       .rule = "a CSV file with columns time (s) and velocity", .description = "imposed velocity as a series", .when_absent = "not imposed"},
+      {.path = "left_end.depth", .kind = K::Real, .unit = "m", .applies_when = left_open, .range = greater_than(0),
+       .description = "imposed depth at x = 0", .when_absent = "not imposed"},
+      {.path = "left_end.depth_series", .kind = K::Text, .unit = "", .applies_when = left_open,
+       .rule = "a CSV file with columns time (s) and depth (> 0)", .description = "imposed depth as a stage series", .when_absent = "not imposed"},
+      // [right_end]
+      {.path = "right_end.discharge", .kind = K::Real, .unit = "m3 s-1", .applies_when = right_open,
+       .description = "imposed discharge at x = length, positive in +x (m2 s-1 per unit width)", .when_absent = "not imposed"},
+      {.path = "right_end.discharge_series", .kind = K::Text, .unit = "", .applies_when = right_open,
+       .rule = "a CSV file with columns time (s) and discharge", .description = "imposed discharge as a hydrograph", .when_absent = "not imposed"},
+      {.path = "right_end.velocity", .kind = K::Real, .unit = "m s-1", .applies_when = right_open,
+       .description = "imposed velocity at x = length, positive in +x", .when_absent = "not imposed"},
+      {.path = "right_end.velocity_series", .kind = K::Text, .unit = "", .applies_when = right_open,
+       .rule = "a CSV file with columns time (s) and velocity", .description = "imposed velocity as a series", .when_absent = "not imposed"},
+      {.path = "right_end.depth", .kind = K::Real, .unit = "m", .applies_when = right_open, .range = greater_than(0),
+       .description = "imposed depth at x = length", .when_absent = "not imposed"},
+      {.path = "right_end.depth_series", .kind = K::Text, .unit = "", .applies_when = right_open,
+       .rule = "a CSV file with columns time (s) and depth (> 0)", .description = "imposed depth as a stage series", .when_absent = "not imposed"},
       // [bed]
       {.path = "bed.shape", .kind = K::Choice, .unit = "", .default_text = "flat",
        .choices = {"flat", "step", "parabolic_bump"}, .description = "bed profile; elevation 0 where not shaped"},
@@ -69,7 +100,8 @@ std::vector<ParameterSpec> build_parameters() {
        .description = "bed elevation at the bump centre (negative for a dip)"},
       // [initial]
       {.path = "initial.type", .kind = K::Choice, .unit = "", .required = true,
-       .choices = {"dam_break", "lake_at_rest"}, .description = "initial state"},
+       .choices = {"dam_break", "lake_at_rest", "flat_surface_flow", "uniform_depth_flow"},
+       .description = "initial state"},
       {.path = "initial.dam_position", .kind = K::Real, .unit = "m", .required = true, .applies_when = dam_break,
        .rule = "strictly inside the channel", .description = "position of the dam removed at t = 0"},
       {.path = "initial.upstream_depth", .kind = K::Real, .unit = "m", .required = true, .applies_when = dam_break,
@@ -77,8 +109,17 @@ std::vector<ParameterSpec> build_parameters() {
       {.path = "initial.downstream_depth", .kind = K::Real, .unit = "m", .required = true,
        .applies_when = dam_break, .range = at_least(0),
        .description = "still-water depth for x > dam_position (0 = dry bed; may exceed the upstream depth)"},
-      {.path = "initial.surface_elevation", .kind = K::Real, .unit = "m", .required = true, .applies_when = lake,
-       .rule = "above the bed somewhere", .description = "flat water surface of the lake at rest"},
+      {.path = "initial.upstream_velocity", .kind = K::Real, .unit = "m s-1", .applies_when = dam_break,
+       .default_number = 0.0, .description = "velocity for x < dam_position (a Riemann problem if not 0)"},
+      {.path = "initial.downstream_velocity", .kind = K::Real, .unit = "m s-1", .applies_when = dam_break,
+       .default_number = 0.0, .description = "velocity for x > dam_position"},
+      {.path = "initial.surface_elevation", .kind = K::Real, .unit = "m", .required = true,
+       .applies_when = flat_surface, .rule = "above the bed somewhere (everywhere for flat_surface_flow)",
+       .description = "flat water surface"},
+      {.path = "initial.depth", .kind = K::Real, .unit = "m", .required = true, .applies_when = uniform_depth,
+       .range = greater_than(0), .description = "depth above the bed everywhere"},
+      {.path = "initial.discharge", .kind = K::Real, .unit = "m3 s-1", .required = true, .applies_when = flowing,
+       .description = "discharge everywhere, positive in +x (m2 s-1 per unit width); velocity = discharge / area"},
       // [particles]
       {.path = "particles.count", .kind = K::Integer, .unit = "-", .required = true, .range = at_least(10),
        .rule = "each wet reach must hold at least one particle",
@@ -115,6 +156,11 @@ std::vector<ParameterSpec> build_parameters() {
        .description = "Manning roughness coefficient"},
       {.path = "friction.minimum_depth", .kind = K::Real, .unit = "m", .default_number = 1e-3,
        .range = open_closed(0, 1), .description = "depth floor in the friction term (keeps it finite near dry)"},
+      // [steady]
+      {.path = "steady.window", .kind = K::Real, .unit = "s", .default_number = 1.0, .range = greater_than(0),
+       .description = "averaging window of the steady-state test"},
+      {.path = "steady.tolerance", .kind = K::Real, .unit = "-", .default_number = 1e-3, .range = open_closed(0, 1),
+       .description = "steady when window-mean depth and discharge change less than this, relative"},
       // [output]
       {.path = "output.times", .kind = K::RealList, .unit = "s", .required = true, .range = at_least(0),
        .rule = "strictly increasing, at most scene.duration",
@@ -131,12 +177,17 @@ std::vector<TableSpec> build_tables() {
   return {
       {"scene", true, "", "the case as a whole"},
       {"channel", true, "", "channel geometry and end conditions"},
+      {"left_end", false, "an open end that imposes nothing (non-reflecting; supercritical outflow free)",
+       "what the open end at x = 0 imposes (physics/open_boundary.hpp)"},
+      {"right_end", false, "an open end that imposes nothing (non-reflecting; supercritical outflow free)",
+       "what the open end at x = length imposes"},
       {"bed", false, "flat bed at elevation 0", "bed elevation profile"},
       {"initial", true, "", "initial water state"},
       {"particles", true, "", "SPH discretisation"},
       {"numerics", false, "all defaults", "time step and iteration controls"},
       {"viscosity", false, "no artificial viscosity, nothing built", "Monaghan artificial viscosity"},
       {"friction", false, "frictionless, nothing built", "Manning bed friction"},
+      {"steady", false, "run for the whole duration", "stop when the flow is steady"},
       {"output", true, "", "what is written and when"},
   };
 }
@@ -150,11 +201,29 @@ std::string choices_text(const ParameterSpec& spec) {
   return text;
 }
 
-std::string condition_text(const Condition& condition) {
-  return fmt::format("{} = \"{}\"", condition.key, condition.equals);
+}  // namespace
+
+bool Condition::holds(std::string_view value) const {
+  std::string_view rest = equals;
+  for (;;) {
+    const auto bar = rest.find('|');
+    if (rest.substr(0, bar) == value) return true;
+    if (bar == std::string_view::npos) return false;
+    rest = rest.substr(bar + 1);
+  }
 }
 
-}  // namespace
+std::string Condition::text() const {
+  std::string values;
+  std::string_view rest = equals;
+  for (;;) {
+    const auto bar = rest.find('|');
+    values += fmt::format("{}\"{}\"", values.empty() ? "" : " | ", rest.substr(0, bar));
+    if (bar == std::string_view::npos) break;
+    rest = rest.substr(bar + 1);
+  }
+  return fmt::format("{} = {}", key, values);
+}
 
 bool Range::contains(double value) const {
   if (lower && (lower_inclusive ? value < *lower : value <= *lower)) return false;
@@ -215,8 +284,9 @@ std::string_view kind_name(ValueKind kind) {
 }
 
 std::string format_default(const ParameterSpec& spec) {
+  if (!spec.when_absent.empty()) return std::string(spec.when_absent);
   if (spec.required) {
-    return spec.applies_when ? fmt::format("required if {}", condition_text(*spec.applies_when)) : "required";
+    return spec.applies_when ? fmt::format("required if {}", spec.applies_when->text()) : "required";
   }
   switch (spec.kind) {
     case ValueKind::Choice:

@@ -32,7 +32,10 @@ struct Range {
 // bed.shape = "step". Such a key is required (or defaulted) when the condition holds and an error when it does not.
 struct Condition {
   std::string_view key;
-  std::string_view equals;
+  std::string_view equals;  // one value, or several separated by '|' ("lake_at_rest|flat_surface_flow")
+  [[nodiscard]] bool holds(std::string_view value) const;
+  [[nodiscard]] std::string text() const;  // initial.type = "a" | "b"
+  [[nodiscard]] std::string_view first() const { return equals.substr(0, equals.find('|')); }
 };
 
 struct ParameterSpec {
@@ -47,6 +50,7 @@ struct ParameterSpec {
   std::vector<std::string_view> choices;  // Choice only, in the order they are listed to users
   std::string_view rule;  // a cross-parameter rule checked after the range, e.g. "strictly inside the channel"
   std::string_view description;
+  std::string_view when_absent;  // optional keys with no default: what leaving them out means ("not imposed")
 
   [[nodiscard]] std::string_view table() const;  // "particles"
   [[nodiscard]] std::string_view key() const;    // "count"

@@ -5,17 +5,31 @@
 #include <string>
 #include <vector>
 
+#include "scene/time_series.hpp"
+
 namespace swesph {
 
 enum class SectionType { UnitWidth, Rectangular };
-enum class BoundaryType { Wall, FreeOutfall };
+enum class BoundaryType { Wall, FreeOutfall, Open };
 enum class BedShape { Flat, Step, ParabolicBump };
-enum class InitialStateType { DamBreak, LakeAtRest };
+// dam_break: two still (or moving) reaches; lake_at_rest: flat surface, no flow; flat_surface_flow: flat surface
+// with a uniform discharge; uniform_depth_flow: one depth above the bed with a uniform discharge.
+enum class InitialStateType { DamBreak, LakeAtRest, FlatSurfaceFlow, UniformDepthFlow };
 enum class ParticleSpacing { EqualVolume, Graded, Uniform };
 enum class KernelType { CubicSpline, WendlandC2 };
 enum class StepClosure { Energy, Momentum };
 // How the surface gradient -g d(eta)/dx is discretised (momentum_equation.hpp explains each).
 enum class SurfaceGradient { SurfaceDatum, BedGradient, Difference };
+
+// What the case imposes at an open end; physics/open_boundary.hpp decides, by the local flow regime, what of it
+// applies at each moment. Absent values come from the interior. Discharge is positive in +x (an inflow at
+// x = 0, an outflow at x = length), m^3/s (m^2/s per unit width).
+enum class ImposedFlow { None, Discharge, Velocity };
+struct OpenEndSpec {
+  ImposedFlow flow = ImposedFlow::None;
+  std::optional<TimeSeries> flow_value;  // discharge (m^3/s) or velocity (m/s), by `flow`
+  std::optional<TimeSeries> depth_m;
+};
 
 struct ChannelSpec {
   double length_m = 0.0;
@@ -23,6 +37,7 @@ struct ChannelSpec {
   double width_m = 1.0;                     // rectangular sections only
   BoundaryType left = BoundaryType::Wall;   // x = 0
   BoundaryType right = BoundaryType::Wall;  // x = length
+  OpenEndSpec left_end, right_end;          // open ends only
 };
 
 struct BedSpec {
@@ -39,7 +54,11 @@ struct InitialSpec {
   double dam_position_m = 0.0;
   double upstream_depth_m = 0.0;     // dam break, x < dam
   double downstream_depth_m = 0.0;   // dam break, x > dam (0 = dry bed)
-  double surface_elevation_m = 0.0;  // lake at rest
+  double upstream_velocity_m_per_s = 0.0;    // dam break (a Riemann problem when not zero)
+  double downstream_velocity_m_per_s = 0.0;  // dam break
+  double surface_elevation_m = 0.0;          // lake at rest, flat-surface flow
+  double depth_m = 0.0;                      // uniform-depth flow
+  double discharge_m3_per_s = 0.0;           // flat-surface and uniform-depth flows
 };
 
 // Initial particle density ~ A^p (core/initial_state.hpp): equal_volume p = 1, graded 1/2, uniform 0.
@@ -80,6 +99,14 @@ struct FrictionSpec {             // Manning
   double minimum_depth_m = 1e-3;  // depth floor in the friction term
 };
 
+// Stop when the flow is steady: every window, the window-mean depth and discharge on the output grid are
+// compared with the previous window's; steady when both changed by less than `tolerance` relative (to the
+// largest depth and the largest |discharge|). core/steady_state.hpp.
+struct SteadySpec {
+  double window_s = 1.0;
+  double tolerance = 1e-3;
+};
+
 struct OutputSpec {
   std::vector<double> times_s;  // record times; the final time is always written
   double grid_spacing_m = 0.0;  // 0 = the finest initial particle spacing
@@ -97,6 +124,7 @@ struct Scene {
   NumericsSpec numerics;
   std::optional<ViscositySpec> viscosity;
   std::optional<FrictionSpec> friction;
+  std::optional<SteadySpec> steady;  // absent: run for the whole duration
   OutputSpec output;
 };
 

@@ -167,8 +167,8 @@ TEST(CaseFile, RejectsUnknownTableWithSuggestion) {
   EXPECT_CONTAINS(message, "case.toml:14:");
   EXPECT_CONTAINS(message, "unknown table [partciles]; did you mean [particles]?");
   EXPECT_CONTAINS(message,
-                  "allowed tables: scene, channel, bed, initial, particles, numerics, viscosity, "
-                  "friction, output");
+                  "allowed tables: scene, channel, left_end, right_end, bed, initial, particles, numerics, "
+                  "viscosity, friction, steady, output");
 }
 
 TEST(CaseFile, RejectsKeyOutsideAnyTable) {
@@ -574,7 +574,7 @@ TEST(ParameterTable, EveryParameterIsDescribedAndBelongsToAKnownTable) {
 TEST(ParameterTable, DefaultsLieInTheirOwnRanges) {
   for (const auto& spec : case_parameters()) {
     SCOPED_TRACE(std::string(spec.path));
-    if (spec.required) continue;
+    if (spec.required || !spec.when_absent.empty()) continue;
     if (spec.kind == ValueKind::Real || spec.kind == ValueKind::Integer) {
       EXPECT_TRUE(spec.range.contains(spec.default_number));
     }
@@ -592,8 +592,10 @@ TEST(ParameterTable, ControllingOptionComesBeforeTheKeysItSwitches) {
     const auto* controller = find_parameter(parameters[i].applies_when->key);
     ASSERT_NE(controller, nullptr);
     EXPECT_LT(controller, &parameters[i]);
-    EXPECT_NE(std::find(controller->choices.begin(), controller->choices.end(), parameters[i].applies_when->equals),
-              controller->choices.end());
+    std::size_t matching = 0;  // every value the condition names is one of the controller's choices
+    for (const auto choice : controller->choices) matching += parameters[i].applies_when->holds(choice) ? 1 : 0;
+    EXPECT_EQ(matching, static_cast<std::size_t>(std::count(parameters[i].applies_when->equals.begin(),
+                                                            parameters[i].applies_when->equals.end(), '|')) + 1);
   }
 }
 

@@ -63,9 +63,9 @@ TEST(Simulation, FreeOutfallBooksOutflow) {
   const VolumeLedger& ledger = sim.ledger();
   EXPECT_GT(sim.stats().particles_removed, 0);
   EXPECT_EQ(static_cast<long long>(sim.particles().size()) + sim.stats().particles_removed, 300);
-  EXPECT_GT(ledger.outflow, 0.0);
-  EXPECT_NEAR(ledger.current + ledger.outflow, ledger.initial, 1e-12 * ledger.initial)
-      << "initial " << ledger.initial << ", current " << ledger.current << ", outflow " << ledger.outflow;
+  EXPECT_GT(ledger.outflow(), 0.0);
+  EXPECT_NEAR(ledger.current + ledger.outflow(), ledger.initial, 1e-12 * ledger.initial)
+      << "initial " << ledger.initial << ", current " << ledger.current << ", outflow " << ledger.outflow();
   EXPECT_LE(sim.particles().position_m.maxCoeff(), 7.3);  // nothing beyond the outfall is kept
 }
 
