@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/simulation.hpp"
+#include "core/steady_state.hpp"
 #include "output/profile_interpolation.hpp"
 #include "output/profile_writer.hpp"
 #include "reference/scene_reference.hpp"
@@ -39,7 +40,8 @@ RecordReport compare(const Simulation& sim, const SceneReference& ref, const Sce
     if (std::isnan(u)) u = 0.0;
   r.on_grid = compute_error_norms(chainage, grid.water_depth_m, grid_velocity, *ref.solution, r.time_s, dry, g);
   if (ref.shock_threshold_depth_m > 0.0) {
-    r.shock_position_m = shock_position_m(span_of(p.position_m), span_of(p.depth_m), ref.shock_threshold_depth_m);
+    const auto find = ref.rising_shock ? rising_shock_position_m : shock_position_m;
+    r.shock_position_m = find(span_of(p.position_m), span_of(p.depth_m), ref.shock_threshold_depth_m);
     r.exact_shock_position_m = ref.shock_position_m(r.time_s);
   }
   if (scene.initial.type == InitialStateType::DamBreak && scene.initial.downstream_depth_m == 0.0) {
@@ -96,16 +98,41 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
   // whose width varies with depth will need the local depth here).
   const auto width = [&sim](double x) { return sim.section().top_width_m(0.0, x); };
 
+  const auto grid_now = [&] {
+    return interpolate_profile(chainage, view_of(sim.neighbour_cloud()), scene.numerics.dry_depth_m, bed, width,
+                               scene.particles.kernel);
+  };
+  // With [steady], the run samples the grid every window / 20 and stops at the first steady window: that
+  // record is the last.
+  std::optional<SteadyStateMonitor> monitor;
+  if (scene.steady) monitor.emplace(*scene.steady, chainage.size());
+  long long samples_taken = 0;
+
   std::vector<double> times = scene.output.times_s;
   if (times.empty() || times.back() < scene.duration_s) times.push_back(scene.duration_s);
   try {
     for (double t : times) {
-      if (t > sim.time_s()) sim.advance_to(t);
-      const NeighbourCloud cloud = sim.neighbour_cloud();
-      const ProfileFields grid =
-          interpolate_profile(chainage, view_of(cloud), scene.numerics.dry_depth_m, bed, width, scene.particles.kernel);
-      writer.write_record(sim.time_s(), grid);
-      report.records.push_back(compare(sim, ref, alternative, chainage, grid));
+      if (monitor) {
+        while (sim.time_s() < t && !monitor->steady()) {
+          const double next_sample = static_cast<double>(samples_taken + 1) * monitor->sample_interval_s();
+          const bool sample = next_sample <= t;
+          sim.advance_to(sample ? next_sample : t);
+          if (sample) {
+            ++samples_taken;
+            monitor->add_sample(sim.time_s(), grid_now());
+          }
+        }
+      } else if (t > sim.time_s()) {
+        sim.advance_to(t);
+      }
+      const ProfileFields grid = grid_now();
+      writer.write_record(sim.time_s(), grid, {sim.ledger().current, sim.ledger().inflow(), sim.ledger().outflow()});
+      const bool last = t == times.back() || (monitor && monitor->steady());
+      // A steady solution describes the end of the run only.
+      RecordReport record;
+      record.time_s = sim.time_s();
+      report.records.push_back(!ref.steady || last ? compare(sim, ref, alternative, chainage, grid) : record);
+      if (monitor && monitor->steady()) break;
     }
   } catch (const InstabilityError& e) {
     report.failure = e.what();
@@ -119,6 +146,11 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
   report.inflow_volume = sim.ledger().inflow();
   report.outflow_volume = sim.ledger().outflow();
   report.ledger = sim.ledger();
+  if (monitor) {
+    report.steady = SteadyReport{monitor->steady(), monitor->steady() ? monitor->steady_time_s() : sim.time_s(),
+                                 monitor->depth_residual(), monitor->discharge_residual(), scene.steady->tolerance,
+                                 scene.steady->window_s};
+  }
   report.relative_volume_imbalance = sim.ledger().relative_imbalance();
   const RunStats& stats = sim.stats();
   report.min_time_step_s = stats.min_dt_s;
@@ -157,6 +189,13 @@ std::string format_report(const RunReport& r) {
       "max |u| {:.3e} m/s\n",
       r.min_time_step_s, r.max_time_step_s, r.newton_iterations_per_particle_step, r.summation_passes_per_step,
       r.max_speed_m_per_s);
+  if (r.steady) {
+    const SteadyReport& st = *r.steady;
+    s += st.reached ? fmt::format("steady at t = {:.4g} s", st.time_s)
+                    : fmt::format("NOT steady by t = {:.4g} s", st.time_s);
+    s += fmt::format(" (window {:g} s: depth residual {:.2e}, discharge residual {:.2e}; tolerance {:.1e})\n",
+                     st.window_s, st.depth_residual, st.discharge_residual, st.tolerance);
+  }
   if (r.capped_particle_steps > 0)
     s += fmt::format("smoothing length at its cap in {} particle-steps (thin fronts)\n", r.capped_particle_steps);
   if (r.unconverged_summations > 0)

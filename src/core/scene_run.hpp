@@ -21,6 +21,12 @@ struct RecordReport {
   std::optional<double> front_position_m, exact_front_position_m;
 };
 
+struct SteadyReport {
+  bool reached = false;
+  double time_s = 0.0;  // when it was reached, or the end of the run
+  double depth_residual = 0.0, discharge_residual = 0.0, tolerance = 0.0, window_s = 0.0;
+};
+
 struct RunReport {
   std::string scene_name, reference_name;
   std::size_t initial_particles = 0, final_particles = 0, grid_points = 0;
@@ -28,7 +34,8 @@ struct RunReport {
   double wall_time_s = 0.0;
   double initial_volume = 0.0, final_volume = 0.0, inflow_volume = 0.0, outflow_volume = 0.0,
          relative_volume_imbalance = 0.0;
-  VolumeLedger ledger;  // per end
+  VolumeLedger ledger;                // per end
+  std::optional<SteadyReport> steady;  // scenes with [steady]
   double newton_iterations_per_particle_step = 0.0, summation_passes_per_step = 0.0;
   double min_time_step_s = 0.0, max_time_step_s = 0.0;
   long long capped_particle_steps = 0, unconverged_summations = 0;

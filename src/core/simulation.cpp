@@ -29,11 +29,15 @@ Simulation::Simulation(Scene scene)
   const auto open_buffer = [&](BoundaryType type, EndSide side, std::optional<OpenEndBuffer>& buffer,
                                double& incoming) {
     if (type != BoundaryType::Open) return;
-    const Eigen::Index end = side == EndSide::Left ? 0 : particles_.position_m.size() - 1;
-    buffer.emplace(side, side == EndSide::Left ? 0.0 : scene_.channel.length_m, particles_.volume[end],
-                   scene_.particles.smoothing_ratio);
-    const EndState inside = interior_state(particles_, side, buffer->end_position_m(), kernel_);
+    const double end_x = side == EndSide::Left ? 0.0 : scene_.channel.length_m;
+    const EndState inside = interior_state(particles_, side, end_x, kernel_);
     incoming = riemann_invariant(inside, -outward_normal(side), scene_.gravity_m_per_s2);
+    // New particles at the initial spacing of the end particle, filled to the boundary depth: an inflow much
+    // shallower than the initial water (a jet into a tailwater pool) is resolved as finely as the start.
+    const Eigen::Index end = side == EndSide::Left ? 0 : particles_.position_m.size() - 1;
+    const double spacing = particles_.volume[end] / particles_.wetted_area[end];
+    const double boundary_depth = end_condition(side, inside).state.depth_m;
+    buffer.emplace(side, end_x, section_->area_m2(boundary_depth, end_x) * spacing, scene_.particles.smoothing_ratio);
   };
   open_buffer(scene_.channel.left, EndSide::Left, left_buffer_, left_incoming_invariant_);
   open_buffer(scene_.channel.right, EndSide::Right, right_buffer_, right_incoming_invariant_);
@@ -75,15 +79,17 @@ void Simulation::update_open_ends() {
   for (auto* b : {&left_buffer_, &right_buffer_}) {
     if (!*b) continue;
     OpenEndBuffer& buffer = **b;
-    const EndSide side = buffer.side();
-    const OpenEndSpec& spec = side == EndSide::Left ? scene_.channel.left_end : scene_.channel.right_end;
-    const double incoming = side == EndSide::Left ? left_incoming_invariant_ : right_incoming_invariant_;
-    const EndState inside = interior_state(particles_, side, buffer.end_position_m(), kernel_);
-    const EndCondition condition =
-        open_end_condition(spec, side, inside, incoming, time_s_, section_->top_width_m(0.0, buffer.end_position_m()),
-                           scene_.gravity_m_per_s2, scene_.numerics.dry_depth_m);
-    buffer.update(condition, particles_, *section_, bathymetry_);
+    const EndState inside = interior_state(particles_, buffer.side(), buffer.end_position_m(), kernel_);
+    buffer.update(end_condition(buffer.side(), inside), particles_, *section_, bathymetry_);
   }
+}
+
+EndCondition Simulation::end_condition(EndSide side, const EndState& inside) const {
+  const OpenEndSpec& spec = side == EndSide::Left ? scene_.channel.left_end : scene_.channel.right_end;
+  const double incoming = side == EndSide::Left ? left_incoming_invariant_ : right_incoming_invariant_;
+  const double end_x = side == EndSide::Left ? 0.0 : scene_.channel.length_m;
+  return open_end_condition(spec, side, inside, incoming, time_s_, section_->top_width_m(0.0, end_x),
+                            scene_.gravity_m_per_s2, scene_.numerics.dry_depth_m);
 }
 
 NeighbourCloud Simulation::neighbour_cloud() const {

@@ -80,6 +80,7 @@ class Simulation {
   void step(double dt);
   void remove_outflow();
   void update_open_ends();
+  EndCondition end_condition(EndSide side, const EndState& inside) const;
   void check_state() const;
   double total_volume() const;
 

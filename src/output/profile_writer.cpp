@@ -165,6 +165,20 @@ void ProfileWriter::define_field_variables() {
   file_.put_attribute(wet_variable_, "units", "1");
   file_.put_attribute(wet_variable_, "flag_values", std::array<signed char, 2>{0, 1});
   file_.put_attribute(wet_variable_, "flag_meanings", "dry wet");
+
+  // The volume ledger, in double: it closes to round-off, and float would hide that.
+  volume_variables_.clear();
+  const std::array<std::pair<const char*, const char*>, 3> ledger{
+      {{"water_volume", "volume of water in the channel"},
+       {"cumulative_inflow_volume", "volume that entered through the open ends since the start"},
+       {"cumulative_outflow_volume", "volume that left through the open ends since the start"}}};
+  for (const auto& [name, long_name] : ledger) {
+    const VariableId variable = file_.define_variable(name, NC_DOUBLE, std::array{time_dimension_});
+    file_.put_attribute(variable, "long_name", long_name);
+    file_.put_attribute(variable, "units", "m3");
+    file_.put_attribute(variable, "comment", "m2 (per metre of width) for a unit-width channel");
+    volume_variables_.push_back(variable);
+  }
 }
 
 void ProfileWriter::define_global_attributes(const Metadata& metadata) {
@@ -224,7 +238,7 @@ void ProfileWriter::check_record(double time_s, const ProfileFields& fields) con
   }
 }
 
-void ProfileWriter::write_record(double time_s, const ProfileFields& fields) {
+void ProfileWriter::write_record(double time_s, const ProfileFields& fields, const VolumeRecord& volumes) {
   check_record(time_s, fields);
   const std::array<std::size_t, 1> time_start{records_written_};
   const std::array<std::size_t, 1> time_count{1};
@@ -241,6 +255,9 @@ void ProfileWriter::write_record(double time_s, const ProfileFields& fields) {
     file_.put_slice(record_variables_[k], start, count, with_fill_values(fields.*record_fields[k].values));
   }
   file_.put_slice(wet_variable_, start, count, fields.wet);
+  const std::array ledger{volumes.volume, volumes.cumulative_inflow, volumes.cumulative_outflow};
+  for (std::size_t k = 0; k < ledger.size(); ++k)
+    file_.put_slice(volume_variables_[k], time_start, time_count, std::span<const double>(&ledger[k], 1));
   file_.sync();  // without it, nothing written survives a killed run (data/DESIGN.md section 6)
 
   ++records_written_;

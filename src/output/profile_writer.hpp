@@ -2,7 +2,8 @@
 // one record per output time (data/DESIGN.md section 6, data/channel_profiles.cdl).
 //   dims:  time (unlimited), chainage (N)
 //   vars:  time(time), chainage(chainage), mesh1d_node_z(chainage),
-//          water_depth, water_surface_elevation, velocity, discharge, wet (time, chainage)
+//          water_depth, water_surface_elevation, velocity, discharge, wet (time, chainage),
+//          water_volume, cumulative_inflow_volume, cumulative_outflow_volume (time): the volume ledger
 // Every record is followed by nc_sync, so a killed run keeps every record it wrote.
 // The UGRID 1D mesh, the centreline geometry and the crs variable are a later issue: they will be defined in the
 // constructor from new, defaulted Metadata members, so that callers of this interface do not change.
@@ -17,6 +18,12 @@
 #include "output/profile_interpolation.hpp"
 
 namespace swesph {
+
+// The volume ledger at a record, m^3 (m^2 per unit width): water in the channel, and what has crossed the
+// open ends since t = 0, so that initial + inflow - outflow = volume can be checked from the file.
+struct VolumeRecord {
+  double volume = 0.0, cumulative_inflow = 0.0, cumulative_outflow = 0.0;
+};
 
 class ProfileWriter {
  public:
@@ -35,7 +42,7 @@ class ProfileWriter {
 
   // Appends one record and syncs it to disk. time_s: seconds since the scene start, strictly increasing.
   // Every field must have one value per chainage point; NaN values are written as _FillValue.
-  void write_record(double time_s, const ProfileFields& fields);
+  void write_record(double time_s, const ProfileFields& fields, const VolumeRecord& volumes = {});
 
   std::size_t records_written() const { return records_written_; }
 
@@ -57,6 +64,7 @@ class ProfileWriter {
   VariableId bed_variable_;
   std::vector<VariableId> record_variables_;  // one per entry of the field table in profile_writer.cpp
   VariableId wet_variable_;
+  std::vector<VariableId> volume_variables_;  // water_volume, cumulative_inflow_volume, cumulative_outflow_volume
   std::vector<double> written_bed_elevation_m_;  // the time-independent bed, as written with the first record
   std::size_t records_written_ = 0;
   double last_time_s_ = 0.0;

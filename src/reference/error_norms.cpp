@@ -96,4 +96,17 @@ double shock_position_m(std::span<const double> x_m, std::span<const double> dep
   return rightmost_downward_crossing_m(x_m, depth_m, threshold_depth_m).value_or(kNotANumber);
 }
 
+double rising_shock_position_m(std::span<const double> x_m, std::span<const double> depth_m,
+                               double threshold_depth_m) {
+  require_ascending_pairs(x_m, depth_m, "rising_shock_position_m");
+  for (std::size_t right = x_m.size(); right-- > 1;) {
+    const std::size_t left = right - 1;
+    if (depth_m[left] < threshold_depth_m && depth_m[right] >= threshold_depth_m) {
+      const double fraction = (threshold_depth_m - depth_m[left]) / (depth_m[right] - depth_m[left]);
+      return x_m[left] + fraction * (x_m[right] - x_m[left]);
+    }
+  }
+  return kNotANumber;
+}
+
 }  // namespace swesph

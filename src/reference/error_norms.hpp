@@ -42,5 +42,8 @@ double front_position_m(std::span<const double> x_m, std::span<const double> dep
 // threshold crossing (for Stoker, threshold = mean of intermediate and downstream depth). x_m must be ascending.
 // NaN if depth never falls through the threshold going left to right.
 double shock_position_m(std::span<const double> x_m, std::span<const double> depth_m, double threshold_depth_m);
+// A standing shock or hydraulic jump, the depth rising downstream: the rightmost upward crossing of the threshold.
+double rising_shock_position_m(std::span<const double> x_m, std::span<const double> depth_m,
+                               double threshold_depth_m);
 
 }  // namespace swesph

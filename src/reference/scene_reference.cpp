@@ -6,7 +6,9 @@
 #include <stdexcept>
 
 #include "physics/bathymetry.hpp"
+#include "reference/frictional_jump.hpp"
 #include "reference/ritter_dam_break.hpp"
+#include "reference/steady_open_channel.hpp"
 #include "reference/step_dam_break.hpp"
 #include "reference/still_water.hpp"
 #include "reference/stoker_dam_break.hpp"
@@ -16,6 +18,9 @@ namespace swesph {
 double SceneReference::shock_position_m(double t_s) const {
   if (const auto* stoker = dynamic_cast<const StokerDamBreak*>(solution.get())) return stoker->shock_position_m(t_s);
   if (const auto* step = dynamic_cast<const StepDamBreak*>(solution.get())) return step->shock_position_m(t_s);
+  if (const auto* bed = dynamic_cast<const SteadyBedFlow*>(solution.get())) return bed->shock_position_m();
+  if (const auto* jump = dynamic_cast<const StationaryJump*>(solution.get())) return jump->jump_position_m();
+  if (const auto* jump = dynamic_cast<const FrictionalJump*>(solution.get())) return jump->jump_position_m();
   return std::numeric_limits<double>::quiet_NaN();
 }
 
@@ -31,10 +36,90 @@ double wall_limit(const Scene& scene, double to_left_end_s, double to_right_end_
   return limit;
 }
 
+double constant_value(const std::optional<TimeSeries>& series) {
+  return series && series->is_constant() ? series->at(0.0) : std::numeric_limits<double>::quiet_NaN();
+}
+
+// Steady flows between two open ends that impose constant values (inflow at x = 0). None if the values vary
+// or the setting is not one of the covered ones.
+SceneReference steady_reference_for(const Scene& scene) {
+  SceneReference ref;
+  const ChannelSpec& channel = scene.channel;
+  const double g = scene.gravity_m_per_s2;
+  const OpenEndSpec& in = channel.left_end;
+  const OpenEndSpec& out = channel.right_end;
+  const double width = channel.section == SectionType::Rectangular ? channel.width_m : 1.0;
+  const double inflow_depth = constant_value(in.depth_m), outflow_depth = constant_value(out.depth_m);
+  double q = std::numeric_limits<double>::quiet_NaN();  // discharge per unit width
+  if (in.flow == ImposedFlow::Discharge) q = constant_value(in.flow_value) / width;
+  if (in.flow == ImposedFlow::Velocity) q = constant_value(in.flow_value) * inflow_depth;
+  if (!(q > 0.0)) return ref;
+  const bool friction = scene.friction && scene.friction->manning_n > 0.0;
+  const Bathymetry bathymetry(scene.bed);
+  try {
+    if (friction) {
+      if (scene.bed.shape != BedShape::Flat || channel.section != SectionType::Rectangular) return ref;
+      if (std::isnan(inflow_depth) || std::isnan(outflow_depth)) return ref;
+      if (q / (inflow_depth * std::sqrt(g * inflow_depth)) <= 1.0) return ref;  // not a supercritical inflow
+      auto jump = std::make_unique<FrictionalJump>(FrictionalJumpSpec{q * width, width, scene.friction->manning_n, 0.0,
+                                                                      0.0, inflow_depth, channel.length_m,
+                                                                      outflow_depth, g});
+      ref.shock_threshold_depth_m = 0.5 * (jump->depth_before_jump_m() + jump->depth_after_jump_m());
+      ref.solution = std::move(jump);
+    } else if (scene.bed.shape == BedShape::Step && scene.bed.step_height_m > 0.0 && !std::isnan(outflow_depth)) {
+      // The inflow depth follows from the energy balance over the step.
+      const double head = specific_energy_m(outflow_depth, q, g) + scene.bed.step_height_m;
+      const double depth = bernoulli_depth_m(q, head, FlowBranch::Subcritical, g);
+      ref.solution = std::make_unique<SteadyStep>(depth, q / depth, outflow_depth, scene.bed.step_position_m,
+                                                  StepClosure::Energy, g);
+    } else if (scene.bed.shape == BedShape::ParabolicBump) {
+      auto flow = std::make_unique<SteadyBedFlow>(
+          q, [bathymetry](double x) { return bathymetry.elevation_m(x); }, channel.length_m, inflow_depth,
+          outflow_depth, g, scene.bed.bump_centre_m);
+      if (flow->regime() == SteadyRegime::TranscriticalShock)
+        ref.shock_threshold_depth_m = 0.5 * (flow->depth_before_shock_m() + flow->depth_after_shock_m());
+      ref.solution = std::move(flow);
+    } else {
+      return ref;
+    }
+  } catch (const std::exception&) {  // a setting the steady solutions do not cover (drowned jump, no root, ...)
+    return SceneReference{};
+  }
+  ref.rising_shock = true;
+  ref.steady = true;
+  return ref;
+}
+
+// A frictionless flat-bed Riemann problem whose downstream state is the Belanger conjugate of a supercritical
+// upstream state: a jump that stays where it is.
+SceneReference stationary_jump_for(const Scene& scene) {
+  SceneReference ref;
+  const InitialSpec& init = scene.initial;
+  const double g = scene.gravity_m_per_s2;
+  const double d1 = init.upstream_depth_m, u1 = init.upstream_velocity_m_per_s;
+  if (init.downstream_depth_m <= 0.0 || u1 <= std::sqrt(g * d1)) return ref;
+  auto jump = std::make_unique<StationaryJump>(d1, u1, init.dam_position_m, g);
+  // Conjugate to the 4 or 5 digits a case file gives.
+  const double d2 = jump->downstream_depth_m(), u2 = jump->downstream_velocity_m_per_s();
+  const bool conjugate = std::abs(d2 - init.downstream_depth_m) < 1e-4 * d2 &&
+                         std::abs(u2 - init.downstream_velocity_m_per_s) < 1e-4 * u2;
+  if (!conjugate) return ref;
+  ref.shock_threshold_depth_m = 0.5 * (d1 + jump->downstream_depth_m());
+  ref.rising_shock = true;
+  ref.solution = std::move(jump);
+  return ref;
+}
+
 }  // namespace
 
 SceneReference reference_for(const Scene& scene, StepClosure closure) {
   SceneReference ref;
+  if (scene.channel.left == BoundaryType::Open && scene.channel.right == BoundaryType::Open &&
+      scene.initial.type != InitialStateType::DamBreak)
+    return steady_reference_for(scene);
+  if (scene.initial.type == InitialStateType::DamBreak && scene.bed.shape == BedShape::Flat && !scene.friction &&
+      (scene.initial.upstream_velocity_m_per_s != 0.0 || scene.initial.downstream_velocity_m_per_s != 0.0))
+    return stationary_jump_for(scene);
   const double length = scene.channel.length_m;
   const InitialSpec& init = scene.initial;
   const double g = scene.gravity_m_per_s2;

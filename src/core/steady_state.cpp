@@ -1,0 +1,49 @@
+#include "core/steady_state.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace swesph {
+
+SteadyStateMonitor::SteadyStateMonitor(const SteadySpec& spec, std::size_t grid_points)
+    : spec_(spec),
+      depth_sum_(grid_points, 0.0),
+      discharge_sum_(grid_points, 0.0),
+      previous_depth_mean_(grid_points, 0.0),
+      previous_discharge_mean_(grid_points, 0.0),
+      depth_residual_(std::numeric_limits<double>::infinity()),
+      discharge_residual_(std::numeric_limits<double>::infinity()) {}
+
+void SteadyStateMonitor::add_sample(double time_s, const ProfileFields& grid) {
+  for (std::size_t k = 0; k < depth_sum_.size(); ++k) {
+    depth_sum_[k] += grid.water_depth_m[k];
+    const double q = grid.discharge_m3_per_s[k];
+    discharge_sum_[k] += std::isnan(q) ? 0.0 : q;
+  }
+  if (++samples_ < kSamplesPerWindow) return;
+
+  double depth_change = 0.0, discharge_change = 0.0, depth_scale = 0.0, discharge_scale = 0.0;
+  for (std::size_t k = 0; k < depth_sum_.size(); ++k) {
+    const double depth = depth_sum_[k] / samples_, discharge = discharge_sum_[k] / samples_;
+    depth_change += std::pow(depth - previous_depth_mean_[k], 2);
+    discharge_change += std::pow(discharge - previous_discharge_mean_[k], 2);
+    depth_scale = std::max(depth_scale, depth);
+    discharge_scale = std::max(discharge_scale, std::abs(discharge));
+    previous_depth_mean_[k] = depth;
+    previous_discharge_mean_[k] = discharge;
+    depth_sum_[k] = discharge_sum_[k] = 0.0;
+  }
+  samples_ = 0;
+  const auto points = static_cast<double>(depth_sum_.size());
+  depth_change = std::sqrt(depth_change / points);
+  discharge_change = std::sqrt(discharge_change / points);
+  if (++windows_ < 2) return;
+  depth_residual_ = depth_scale > 0.0 ? depth_change / depth_scale : 0.0;
+  discharge_residual_ = discharge_scale > 0.0 ? discharge_change / discharge_scale : 0.0;
+  if (!steady_ && depth_residual_ < spec_.tolerance && discharge_residual_ < spec_.tolerance) {
+    steady_ = true;
+    steady_time_s_ = time_s;
+  }
+}
+
+}  // namespace swesph

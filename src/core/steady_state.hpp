@@ -1,0 +1,42 @@
+// Steady state, tested on the output grid. Particles keep moving through a steady flow, so single snapshots
+// flicker at the particle-passage scale; means over a window do not. Every window of length T the means of
+// depth d_k and discharge Q_k at each of the K grid points are compared with the previous window's:
+//   depth residual     = sqrt( (1/K) sum_k (<d_k>_w - <d_k>_(w-1))^2 ) / max_k <d_k>_w
+//   discharge residual = sqrt( (1/K) sum_k (<Q_k>_w - <Q_k>_(w-1))^2 ) / max_k |<Q_k>_w|
+// and the flow is steady when both are below the case's tolerance (steady.window, steady.tolerance). RMS, not
+// max: a grid point on a bed step sees particles cross the discontinuity and flickers more than the flow drifts.
+#pragma once
+#include <cstddef>
+#include <vector>
+
+#include "output/profile_interpolation.hpp"
+#include "scene/scene.hpp"
+
+namespace swesph {
+
+class SteadyStateMonitor {
+ public:
+  static constexpr int kSamplesPerWindow = 20;
+
+  SteadyStateMonitor(const SteadySpec& spec, std::size_t grid_points);
+
+  double sample_interval_s() const { return spec_.window_s / kSamplesPerWindow; }
+  // One sample of the grid fields; dry points count as depth 0 and discharge 0.
+  void add_sample(double time_s, const ProfileFields& grid);
+  bool steady() const { return steady_; }
+  double steady_time_s() const { return steady_time_s_; }  // end of the first window found steady
+  // Residuals of the last completed window (infinite before two windows are complete).
+  double depth_residual() const { return depth_residual_; }
+  double discharge_residual() const { return discharge_residual_; }
+
+ private:
+  SteadySpec spec_;
+  std::vector<double> depth_sum_, discharge_sum_, previous_depth_mean_, previous_discharge_mean_;
+  int samples_ = 0;
+  int windows_ = 0;
+  bool steady_ = false;
+  double steady_time_s_ = 0.0;
+  double depth_residual_, discharge_residual_;
+};
+
+}  // namespace swesph
