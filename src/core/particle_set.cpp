@@ -38,13 +38,13 @@ void ParticleSet::append_from(const ParticleSet& other, std::size_t index) {
   const auto from = static_cast<Eigen::Index>(index);
   const auto to = static_cast<Eigen::Index>(size());
   resize(size() + 1);
-  const Eigen::ArrayXd* source[] = {&other.position_m,         &other.velocity_m_per_s,  &other.volume,
-                                    &other.wetted_area,        &other.depth_m,           &other.smoothing_length_m,
-                                    &other.smoothing_constant, &other.grad_h_omega,      &other.bed_elevation_m,
+  const Eigen::ArrayXd* source[] = {&other.position_m,           &other.velocity_m_per_s, &other.volume,
+                                    &other.wetted_area,          &other.depth_m,          &other.smoothing_length_m,
+                                    &other.smoothing_constant,   &other.grad_h_omega,     &other.bed_elevation_m,
                                     &other.acceleration_m_per_s2};
-  Eigen::ArrayXd* target[] = {&position_m,         &velocity_m_per_s, &volume,          &wetted_area,
-                              &depth_m,            &smoothing_length_m, &smoothing_constant, &grad_h_omega,
-                              &bed_elevation_m,    &acceleration_m_per_s2};
+  Eigen::ArrayXd* target[] = {
+      &position_m,         &velocity_m_per_s,   &volume,       &wetted_area,     &depth_m,
+      &smoothing_length_m, &smoothing_constant, &grad_h_omega, &bed_elevation_m, &acceleration_m_per_s2};
   for (std::size_t c = 0; c < std::size(target); ++c) (*target[c])[to] = (*source[c])[from];
   for (auto& [name, column] : extra_) {
     const auto found = other.extra_.find(name);

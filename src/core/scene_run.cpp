@@ -147,9 +147,9 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
   report.outflow_volume = sim.ledger().outflow();
   report.ledger = sim.ledger();
   if (monitor) {
-    report.steady = SteadyReport{monitor->steady(), monitor->steady() ? monitor->steady_time_s() : sim.time_s(),
-                                 monitor->depth_residual(), monitor->discharge_residual(), scene.steady->tolerance,
-                                 scene.steady->window_s};
+    report.steady = SteadyReport{monitor->steady(),         monitor->steady() ? monitor->steady_time_s() : sim.time_s(),
+                                 monitor->depth_residual(), monitor->discharge_residual(),
+                                 scene.steady->tolerance,   scene.steady->window_s};
   }
   report.relative_volume_imbalance = sim.ledger().relative_imbalance();
   const RunStats& stats = sim.stats();

@@ -34,7 +34,7 @@ struct RunReport {
   double wall_time_s = 0.0;
   double initial_volume = 0.0, final_volume = 0.0, inflow_volume = 0.0, outflow_volume = 0.0,
          relative_volume_imbalance = 0.0;
-  VolumeLedger ledger;                // per end
+  VolumeLedger ledger;                 // per end
   std::optional<SteadyReport> steady;  // scenes with [steady]
   double newton_iterations_per_particle_step = 0.0, summation_passes_per_step = 0.0;
   double min_time_step_s = 0.0, max_time_step_s = 0.0;

@@ -75,7 +75,7 @@ class Simulation {
   const OpenEndBuffer* buffer(EndSide side) const;
 
  private:
-  WallSet walls() const;  // walls mirrored, free outfalls extended
+  WallSet walls() const;                         // walls mirrored, free outfalls extended
   double crossing_time_s(Eigen::Index i) const;  // l_i / (c_i + |u_i|): a wave's time to cross the kernel
   void step(double dt);
   void remove_outflow();

@@ -57,6 +57,12 @@ ProfileFields interpolate_with(K kernel_of, std::span<const double> chainage_m, 
   fields.wet.assign(point_count, 0);
 
   const auto positions = particles.position_m;
+  // Each particle's stretch of channel, half the distance between its neighbours (one-sided at the ends).
+  const std::size_t count = positions.size();
+  std::vector<double> spacing(count, 1.0);
+  for (std::size_t j = 0; j < count && count > 1; ++j)
+    spacing[j] =
+        (positions[std::min(j + 1, count - 1)] - positions[j > 0 ? j - 1 : 0]) / (j > 0 && j + 1 < count ? 2.0 : 1.0);
   const double largest_support_m = positions.empty()
                                        ? 0.0
                                        : kernel_support_factor * *std::max_element(particles.smoothing_length_m.begin(),
@@ -73,6 +79,7 @@ ProfileFields interpolate_with(K kernel_of, std::span<const double> chainage_m, 
     double weight_sum = 0.0;   // sum_j (V_j/d_j) W, dimensionless (times width for m^3 volumes)
     double surface_sum = 0.0;  // sum_j (V_j/d_j) (d_j + z_j) W, z_j = 0 when no beds are given
     double weighted_velocity_sum = 0.0;
+    double weighted_discharge_sum = 0.0;  // sum_j (V_j/d_j) Q_j W
     for (auto it = first; it != last; ++it) {
       const auto j = static_cast<std::size_t>(it - positions.begin());
       const double depth_j = particles.depth_m[j];
@@ -85,6 +92,7 @@ ProfileFields interpolate_with(K kernel_of, std::span<const double> chainage_m, 
       const double bed_j = particles.bed_elevation_m.empty() ? 0.0 : particles.bed_elevation_m[j];
       surface_sum += weight * (depth_j + bed_j);
       weighted_velocity_sum += weight * particles.velocity_m_per_s[j];
+      weighted_discharge_sum += weight * particles.volume[j] * particles.velocity_m_per_s[j] / spacing[j];
     }
     if (!(weight_sum > 0.0)) continue;  // no particle within support: dry
 
@@ -96,7 +104,7 @@ ProfileFields interpolate_with(K kernel_of, std::span<const double> chainage_m, 
     fields.water_depth_m[i] = depth;
     fields.water_surface_elevation_m[i] = depth + fields.bed_elevation_m[i];
     fields.velocity_m_per_s[i] = velocity;
-    fields.discharge_m3_per_s[i] = depth * width_at(x) * velocity;
+    fields.discharge_m3_per_s[i] = weighted_discharge_sum / weight_sum;
     fields.wet[i] = 1;
   }
   return fields;

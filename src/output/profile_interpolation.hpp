@@ -11,7 +11,12 @@
 //     velocity(x) = sum_j (V_j/d_j) u_j W(x - x_j, l_j) / sum_j (V_j/d_j) W(x - x_j, l_j)
 // W is the run's kernel (support 2l). A point with no particle within support, or with depth below the
 // dry threshold, is dry: depth 0, wet 0, and surface, velocity and discharge NaN (written as _FillValue).
-// Bed elevation is always filled; surface = depth + bed; discharge = depth * width * velocity.
+// Discharge is the particles' volume flux Q_j = V_j u_j / s_j, s_j half the distance between particle j's
+// neighbours (the rate at which particles of volume V_j pass a point), Shepard-normalised like the velocity:
+//     discharge(x) = sum_j (V_j/d_j) Q_j W / sum_j (V_j/d_j) W
+// In a steady flow every particle carries the same flux, so the profile reads it uniform even where the summed
+// depth is least accurate (a bed step or kink under the particles): depth * velocity there was off by up to 9 %
+// on the paper's transcritical hump. Bed elevation is always filled; surface = depth + bed.
 #pragma once
 #include <functional>
 #include <span>

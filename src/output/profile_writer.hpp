@@ -64,7 +64,7 @@ class ProfileWriter {
   VariableId bed_variable_;
   std::vector<VariableId> record_variables_;  // one per entry of the field table in profile_writer.cpp
   VariableId wet_variable_;
-  std::vector<VariableId> volume_variables_;  // water_volume, cumulative_inflow_volume, cumulative_outflow_volume
+  std::vector<VariableId> volume_variables_;     // water_volume, cumulative_inflow_volume, cumulative_outflow_volume
   std::vector<double> written_bed_elevation_m_;  // the time-independent bed, as written with the first record
   std::size_t records_written_ = 0;
   double last_time_s_ = 0.0;

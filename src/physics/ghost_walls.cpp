@@ -87,8 +87,8 @@ NeighbourCloud build_neighbour_cloud(const ParticleSet& p, const WallSet& walls)
     const double shift = x(right.back()) - x(right.front()) + length_of(right.back());
     for (std::size_t s : right) add(s, x(s) + shift, 1.0);
   }
-  for (auto* field : {&c.velocity_m_per_s, &c.wetted_area, &c.depth_m, &c.smoothing_length_m, &c.grad_h_omega,
-                      &c.bed_elevation_m})
+  for (auto* field :
+       {&c.velocity_m_per_s, &c.wetted_area, &c.depth_m, &c.smoothing_length_m, &c.grad_h_omega, &c.bed_elevation_m})
     field->assign(c.size(), 0.0);
   for (std::size_t e = 0; e < buffer_entries.size(); ++e) {
     const auto [k, i] = buffer_entries[e];

@@ -78,7 +78,9 @@ EndCondition open_end_condition(const OpenEndSpec& spec, EndSide side, const End
   const double discharge_per_width = flow / width_m;
   const double depth = gives_depth ? spec.depth_m->at(time_s) : interior.depth_m;
   // Velocity the imposed flow gives at a depth.
-  const auto velocity_at = [&](double d) { return spec.flow == ImposedFlow::Discharge ? discharge_per_width / d : flow; };
+  const auto velocity_at = [&](double d) {
+    return spec.flow == ImposedFlow::Discharge ? discharge_per_width / d : flow;
+  };
 
   const auto regime_of = [&](const EndState& s, bool supercritical) {
     const bool inflow = s.velocity_m_per_s * n < 0.0;

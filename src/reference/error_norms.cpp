@@ -96,8 +96,7 @@ double shock_position_m(std::span<const double> x_m, std::span<const double> dep
   return rightmost_downward_crossing_m(x_m, depth_m, threshold_depth_m).value_or(kNotANumber);
 }
 
-double rising_shock_position_m(std::span<const double> x_m, std::span<const double> depth_m,
-                               double threshold_depth_m) {
+double rising_shock_position_m(std::span<const double> x_m, std::span<const double> depth_m, double threshold_depth_m) {
   require_ascending_pairs(x_m, depth_m, "rising_shock_position_m");
   for (std::size_t right = x_m.size(); right-- > 1;) {
     const std::size_t left = right - 1;

@@ -43,7 +43,6 @@ double front_position_m(std::span<const double> x_m, std::span<const double> dep
 // NaN if depth never falls through the threshold going left to right.
 double shock_position_m(std::span<const double> x_m, std::span<const double> depth_m, double threshold_depth_m);
 // A standing shock or hydraulic jump, the depth rising downstream: the rightmost upward crossing of the threshold.
-double rising_shock_position_m(std::span<const double> x_m, std::span<const double> depth_m,
-                               double threshold_depth_m);
+double rising_shock_position_m(std::span<const double> x_m, std::span<const double> depth_m, double threshold_depth_m);
 
 }  // namespace swesph

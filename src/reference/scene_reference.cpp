@@ -61,9 +61,8 @@ SceneReference steady_reference_for(const Scene& scene) {
       if (scene.bed.shape != BedShape::Flat || channel.section != SectionType::Rectangular) return ref;
       if (std::isnan(inflow_depth) || std::isnan(outflow_depth)) return ref;
       if (q / (inflow_depth * std::sqrt(g * inflow_depth)) <= 1.0) return ref;  // not a supercritical inflow
-      auto jump = std::make_unique<FrictionalJump>(FrictionalJumpSpec{q * width, width, scene.friction->manning_n, 0.0,
-                                                                      0.0, inflow_depth, channel.length_m,
-                                                                      outflow_depth, g});
+      auto jump = std::make_unique<FrictionalJump>(FrictionalJumpSpec{
+          q * width, width, scene.friction->manning_n, 0.0, 0.0, inflow_depth, channel.length_m, outflow_depth, g});
       ref.shock_threshold_depth_m = 0.5 * (jump->depth_before_jump_m() + jump->depth_after_jump_m());
       ref.solution = std::move(jump);
     } else if (scene.bed.shape == BedShape::Step && scene.bed.step_height_m > 0.0 && !std::isnan(outflow_depth)) {
@@ -101,8 +100,8 @@ SceneReference stationary_jump_for(const Scene& scene) {
   auto jump = std::make_unique<StationaryJump>(d1, u1, init.dam_position_m, g);
   // Conjugate to the 4 or 5 digits a case file gives.
   const double d2 = jump->downstream_depth_m(), u2 = jump->downstream_velocity_m_per_s();
-  const bool conjugate = std::abs(d2 - init.downstream_depth_m) < 1e-4 * d2 &&
-                         std::abs(u2 - init.downstream_velocity_m_per_s) < 1e-4 * u2;
+  const bool conjugate =
+      std::abs(d2 - init.downstream_depth_m) < 1e-4 * d2 && std::abs(u2 - init.downstream_velocity_m_per_s) < 1e-4 * u2;
   if (!conjugate) return ref;
   ref.shock_threshold_depth_m = 0.5 * (d1 + jump->downstream_depth_m());
   ref.rising_shock = true;

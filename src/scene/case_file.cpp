@@ -251,11 +251,11 @@ class CaseReader {
     bed.bump_height_m = real("bed.bump_height");
 
     InitialSpec& initial = scene.initial;
-    initial.type = to_enum<InitialStateType>(choice("initial.type"),
-                                             {{"dam_break", InitialStateType::DamBreak},
-                                              {"lake_at_rest", InitialStateType::LakeAtRest},
-                                              {"flat_surface_flow", InitialStateType::FlatSurfaceFlow},
-                                              {"uniform_depth_flow", InitialStateType::UniformDepthFlow}});
+    initial.type =
+        to_enum<InitialStateType>(choice("initial.type"), {{"dam_break", InitialStateType::DamBreak},
+                                                           {"lake_at_rest", InitialStateType::LakeAtRest},
+                                                           {"flat_surface_flow", InitialStateType::FlatSurfaceFlow},
+                                                           {"uniform_depth_flow", InitialStateType::UniformDepthFlow}});
     initial.dam_position_m = real("initial.dam_position");
     initial.upstream_depth_m = real("initial.upstream_depth");
     initial.downstream_depth_m = real("initial.downstream_depth");
@@ -438,8 +438,8 @@ class CaseReader {
     const auto constant = optional_real(constant_key);
     const auto series = optional_text(series_key);
     if (constant && series) {
-      fail(where_is(series_key), fmt::format("both {} and {} are given; an end takes one: remove one of them",
-                                             constant_key, series_key));
+      fail(where_is(series_key),
+           fmt::format("both {} and {} are given; an end takes one: remove one of them", constant_key, series_key));
     }
     if (constant) return TimeSeries::constant(*constant);
     if (!series) return std::nullopt;
@@ -498,8 +498,7 @@ class CaseReader {
     if (node == nullptr && spec.required && applies) {
       fail(at_table(spec.table()),
            fmt::format("missing required key '{}'{} in [{}]; expected {}{}, allowed: {} ({})", spec.path,
-                       spec.applies_when ? fmt::format(" (required if {})", spec.applies_when->text())
-                                         : std::string(),
+                       spec.applies_when ? fmt::format(" (required if {})", spec.applies_when->text()) : std::string(),
                        spec.table(), kind_name(spec.kind),
                        spec.unit.empty() || spec.unit == "-" ? std::string() : fmt::format(" in {}", spec.unit),
                        format_allowed(spec), spec.description));

@@ -526,12 +526,30 @@ TEST(CaseFile, ShippedCasesMatchTheirDefinitions) {
   EXPECT_DOUBLE_EQ(lake_step.initial.surface_elevation_m, 4.0);
   EXPECT_EQ(lake_step.particles.count, 2000);
 
+  // The transient cases use alpha = 1 (measured best there); the steady open-channel cases the paper's alpha = 2
+  // (their shocks and jumps: hump_paper_2 L2 0.035 at 2 against 0.061 at 1).
   for (const auto& entry : std::filesystem::directory_iterator(cases)) {
     if (entry.path().extension() != ".toml") continue;
     const Scene scene = load_case(entry.path());
     SCOPED_TRACE(entry.path().string());
     ASSERT_TRUE(scene.viscosity.has_value());
-    EXPECT_DOUBLE_EQ(scene.viscosity->alpha, 1.0);
+    const bool steady = scene.channel.left == BoundaryType::Open;
+    EXPECT_DOUBLE_EQ(scene.viscosity->alpha, steady ? 2.0 : 1.0);
+    EXPECT_EQ(scene.steady.has_value(), steady && scene.initial.type != InitialStateType::DamBreak);
+  }
+
+  const Scene steady_step = load_case(cases / "steady_step.toml");
+  EXPECT_EQ(steady_step.particles.count, 2000);
+  EXPECT_DOUBLE_EQ(steady_step.bed.step_height_m, 0.121678);
+  ASSERT_TRUE(steady_step.channel.left_end.flow_value && steady_step.channel.right_end.depth_m);
+  EXPECT_DOUBLE_EQ(steady_step.channel.left_end.flow_value->at(0.0), 4.8246);
+  EXPECT_DOUBLE_EQ(steady_step.channel.right_end.depth_m->at(0.0), 3.27);
+  for (const char* hump : {"hump_paper_1.toml", "hump_paper_2.toml", "hump_paper_3.toml", "hump_goutal_subcritical.toml",
+                           "hump_goutal_transcritical.toml", "hump_goutal_shock.toml", "hydraulic_jump_fr2.3.toml",
+                           "hydraulic_jump_fr4.23.toml", "hydraulic_jump_fr5.74.toml", "hydraulic_jump_fr7.0.toml",
+                           "hydraulic_jump_frictionless.toml"}) {
+    SCOPED_TRACE(hump);
+    EXPECT_EQ(load_case(cases / hump).particles.count, 400);
   }
 }
 

@@ -73,6 +73,30 @@ double sloping_bed(double x_m) { return 0.2 + 0.01 * x_m; }
 // ---------------------------------------------------------------------------------------------------------------
 // Interpolation
 
+// Discharge is the particles' discharge d_j u_j, Shepard-normalised (profile_interpolation.hpp): where every
+// particle carries the same discharge, as in any steady flow, the profile reads that discharge at every point,
+// however the depth varies between particles. Here depth and velocity vary along the lattice with d u = q.
+TEST(ProfileInterpolation, DischargeIsUniformWhereEveryParticleCarriesTheSame) {
+  const double q = 0.18, width_m = 1.0, spacing_m = 0.05;
+  ParticleColumns particles = uniform_lattice(0.0, 10.0, spacing_m, 0.3, q / 0.3, width_m, 1.0);
+  for (std::size_t j = 0; j < particles.position_m.size(); ++j) {
+    const double depth = 0.3 + 0.1 * std::sin(particles.position_m[j]);
+    particles.depth_m[j] = depth;
+    particles.volume[j] = depth * width_m * spacing_m;
+    particles.velocity_m_per_s[j] = q / depth;
+  }
+  const std::vector<double> chainage = evenly_spaced(1.0, 9.0, 81);
+  const ProfileFields fields = interpolate_profile(chainage, particles.view(), 1e-3, [](double) { return 0.0; },
+                                                   [&](double) { return width_m; });
+  double depth_times_velocity_error = 0.0;
+  for (std::size_t i = 0; i < chainage.size(); ++i) {
+    EXPECT_NEAR(fields.discharge_m3_per_s[i], q, 1e-14 * q) << "chainage " << chainage[i];
+    depth_times_velocity_error =
+        std::max(depth_times_velocity_error, std::abs(fields.water_depth_m[i] * fields.velocity_m_per_s[i] - q));
+  }
+  EXPECT_GT(depth_times_velocity_error, 1e-6) << "the setup should make depth * velocity differ from q";
+}
+
 TEST(ProfileInterpolation, ReproducesUniformState) {
   // At l/dx = 1 the cubic spline is a partition of unity on a lattice, so the summation is exact there.
   const double depth_m = 0.7, velocity_m_per_s = 1.3, width_m = 2.0, spacing_m = 0.05;

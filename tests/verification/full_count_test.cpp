@@ -62,3 +62,37 @@ TEST_F(FullCount, DamBreakWetBedRatio0_5At8000Particles) { check_stoker("dam_bre
 
 }  // namespace
 }  // namespace swesph
+
+namespace swesph {
+namespace {
+
+// Hydraulic jumps at inflow Froude 5.74 and 7.0 in the Gharangik & Chaudhry (1991) flume (13.695 m reach), 400
+// particles at the start: the gradually-varied-flow equation dd/dx = -S_f/(1 - Fr^2) integrated from both ends,
+// the jump where the momentum functions Q^2/(g A) + B d^2/2 match (reference/frictional_jump.hpp). They take
+// 150-190 s of flow (1-2 minutes of wall time) to settle. Bars: steady, the ledger closed to 1e-10, the paper's
+// L2 0.178 (against its experiment; here against the reference), the toe within 5 % of the flume length.
+void check_long_jump(const RunReport& report) {
+  std::cout << format_report(report);
+  ASSERT_FALSE(report.failure) << *report.failure;
+  EXPECT_TRUE(report.steady && report.steady->reached);
+  EXPECT_LT(std::abs(report.relative_volume_imbalance), 1e-10);
+  const RecordReport& record = report.records.back();
+  ASSERT_TRUE(record.at_particles && record.shock_position_m && record.exact_shock_position_m);
+  EXPECT_LT(record.at_particles->paper_l2_depth, 0.178);
+  EXPECT_LT(std::abs(*record.shock_position_m - *record.exact_shock_position_m), 0.05 * 13.695);
+}
+
+TEST_F(FullCount, HydraulicJumpFroude5_74SettlesWhereFrictionPutsIt) {
+  RunOptions options;
+  options.output = output_dir_ / "hydraulic_jump_fr5.74.nc";
+  check_long_jump(run_scene(load_shipped_case("hydraulic_jump_fr5.74"), options));
+}
+
+TEST_F(FullCount, HydraulicJumpFroude7_0SettlesWhereFrictionPutsIt) {
+  RunOptions options;
+  options.output = output_dir_ / "hydraulic_jump_fr7.0.nc";
+  check_long_jump(run_scene(load_shipped_case("hydraulic_jump_fr7.0"), options));
+}
+
+}  // namespace
+}  // namespace swesph
