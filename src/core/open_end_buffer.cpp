@@ -64,8 +64,17 @@ void OpenEndBuffer::update(const EndCondition& condition, const ParticleSet& flu
   const double n = outward_normal(side_);
   const double depth = condition.state.depth_m;
   const double end_area = section.area_m2(depth, end_m_);
-  const double spacing = spawn_volume_ / end_area;
+  const bool outflow = condition.state.velocity_m_per_s * n > 0.0 && fluid.size() > 0;
+  const Eigen::Index end_particle = side_ == EndSide::Left ? 0 : static_cast<Eigen::Index>(fluid.size()) - 1;
+
+  // An outflow's buffer is laid out afresh each step: a lattice continuing from the end particle at the spacing
+  // V/A_B that the boundary depth gives its volume, so that the sums see the imposed depth (in SPH the pressure
+  // acts through the particle density, not the depth a particle is labelled with). An inflow's buffer moves in
+  // with the boundary velocity and is refilled at its outer edge at the spawn volume's spacing.
+  const double volume = outflow ? fluid.volume[end_particle] : spawn_volume_;
+  const double spacing = volume / end_area;
   const double layer = layer_depth_m(fluid, spacing, smoothing_ratio_ * spacing);
+  if (outflow) buffer_.resize(0);
 
   // Delete the particles beyond the layer.
   std::vector<bool> beyond(buffer_.size(), false);
@@ -80,7 +89,7 @@ void OpenEndBuffer::update(const EndCondition& condition, const ParticleSet& flu
   if (buffer_.size() > 0) {
     outermost = buffer_.position_m[side_ == EndSide::Left ? 0 : buffer_.position_m.size() - 1];
   } else if (fluid.size() > 0) {
-    outermost = fluid.position_m[side_ == EndSide::Left ? 0 : fluid.position_m.size() - 1];
+    outermost = fluid.position_m[end_particle];
   } else {
     outermost = end_m_ - 0.5 * n * spacing;
   }
@@ -94,8 +103,8 @@ void OpenEndBuffer::update(const EndCondition& condition, const ParticleSet& flu
   for (std::size_t k = 0; k < spawned.size(); ++k) {
     const auto i = static_cast<Eigen::Index>(kept + k);
     buffer_.position_m[i] = spawned[k];
-    buffer_.volume[i] = spawn_volume_;
-    buffer_.smoothing_constant[i] = smoothing_ratio_ * spawn_volume_;
+    buffer_.volume[i] = volume;
+    buffer_.smoothing_constant[i] = smoothing_ratio_ * volume;
   }
   buffer_.sort_by_position();
 

@@ -2,10 +2,12 @@
 //
 // A layer of particles outside the channel, at least one kernel support deep, carries the boundary state
 // (physics/open_boundary.hpp) into the sums: each has the boundary depth and velocity and moves with that
-// velocity; it is not integrated. A buffer particle that crosses into the channel becomes fluid; a fluid
-// particle that leaves becomes buffer and is deleted once beyond the layer. New buffer particles are spawned at
-// the outer edge, one spacing s = V / A_B beyond the outermost, so an inflow delivers V u_B / s = A_B u_B, the
-// imposed discharge, without gaps or clumps. Every crossing of the end is counted with its volume.
+// velocity; it is not integrated. At an inflow, a buffer particle that crosses into the channel becomes fluid and
+// new buffer particles are spawned at the outer edge, one spacing s = V / A_B beyond the outermost, so the inflow
+// delivers V u_B / s = A_B u_B, the imposed discharge, without gaps or clumps. At an outflow, a fluid particle
+// that leaves is booked and removed, and the buffer is laid out afresh each step as a lattice continuing from the
+// end particle at the spacing V / A_B of the boundary depth: the sums see the imposed depth, and the junction has
+// neither gap nor clump. Every crossing of the end is counted with its volume.
 #pragma once
 #include "core/particle_set.hpp"
 #include "physics/bathymetry.hpp"

@@ -94,8 +94,17 @@ EndCondition open_end_condition(const OpenEndSpec& spec, EndSide side, const End
     if (imposed.velocity_m_per_s * n < 0.0 && std::abs(imposed.velocity_m_per_s) > std::sqrt(g * depth))
       return {imposed, EndRegime::SupercriticalInflow};
   }
-  // Supercritical outflow: every characteristic leaves, nothing is imposed.
-  if (interior.velocity_m_per_s * n > interior_celerity) return {interior, EndRegime::SupercriticalOutflow};
+  // Supercritical outflow: every characteristic leaves, nothing is imposed, unless an imposed tailwater
+  // drowns it: if the tailwater's momentum function at the interior discharge q_I, q_I^2/(g d_B) + d_B^2/2,
+  // exceeds the stream's, a jump forms at the end and runs into the channel. The end then holds the tailwater
+  // depth with the stream's discharge (mass across the jump), u_B = q_I / d_B.
+  if (interior.velocity_m_per_s * n > interior_celerity) {
+    const double q = interior.velocity_m_per_s * interior.depth_m;
+    const auto momentum = [&](double d) { return q * q / (g * d) + 0.5 * d * d; };
+    if (gives_depth && depth > interior.depth_m && momentum(depth) > momentum(interior.depth_m))
+      return {{depth, q / depth}, EndRegime::SubcriticalOutflow};
+    return {interior, EndRegime::SupercriticalOutflow};
+  }
   // Supercritical inflow from the interior's side with one quantity given: impose it, the other from inside.
   if (-interior.velocity_m_per_s * n > interior_celerity) {
     EndState s = interior;

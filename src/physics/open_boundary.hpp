@@ -7,12 +7,15 @@
 // At x = 0 this is u_B - 2 c_B = u_I - 2 c_I, i.e. d_B = [sqrt(d_I) + (u_B - u_I)/(2 sqrt g)]^2 for an imposed
 // velocity; at x = length with an imposed depth, u_B = u_I + 2 sqrt(g) (sqrt(d_I) - sqrt(d_B)).
 //   supercritical inflow  (the imposed depth and flow give |u_B| > c_B, into the channel): both imposed;
-//   supercritical outflow (interior u_I n > c_I): nothing imposed, the interior state;
+//   supercritical outflow (interior u_I n > c_I): nothing imposed, the interior state, unless an imposed depth
+//                           drowns it (its momentum function q_I^2/(g d_B) + d_B^2/2 at the stream's discharge
+//                           exceeds the stream's): then a jump runs in, and the end holds d_B with u_B = q_I/d_B;
 //   subcritical           : the imposed flow (discharge or velocity) if the case gives one, else the imposed
 //                           depth; the other quantity from R_out. An end that imposes nothing is non-reflecting:
 //                           the incoming invariant R_in = u - 2 n c keeps its initial value.
 // An end cannot pull the flow through critical: a subcritical solution that comes out supercritical (a tailwater
-// set below critical depth, a discharge the interior cannot carry) is replaced by the critical state on R_out.
+// set below critical depth, an imposed velocity too fast) is replaced by the critical state on R_out; a discharge
+// the interior cannot carry subcritically enters at its own critical depth (the discharge is kept).
 // A supercritical inflow that imposes only one quantity takes the other from the interior.
 #pragma once
 #include <string_view>
