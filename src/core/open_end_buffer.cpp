@@ -61,6 +61,10 @@ double OpenEndBuffer::layer_depth_m(const ParticleSet& fluid, double spacing_m, 
 void OpenEndBuffer::update(const EndCondition& condition, const ParticleSet& fluid, const CrossSection& section,
                            const Bathymetry& bathymetry) {
   condition_ = condition;
+  if (!(condition.state.depth_m > 0.0)) {  // a dry end that imposes nothing: no buffer
+    buffer_.resize(0);
+    return;
+  }
   const double n = outward_normal(side_);
   const double depth = condition.state.depth_m;
   const double end_area = section.area_m2(depth, end_m_);
@@ -138,7 +142,7 @@ EndState interior_state(const ParticleSet& fluid, EndSide side, double end_posit
     depth_sum += w * fluid.depth_m[i];
     velocity_sum += w * fluid.velocity_m_per_s[i];
   }
-  if (!(weight_sum > 0.0)) return {fluid.depth_m[at(0)], fluid.velocity_m_per_s[at(0)]};
+  if (!(weight_sum > 0.0)) return {};  // no water within reach of the end: dry
   return {depth_sum / weight_sum, velocity_sum / weight_sum};
 }
 

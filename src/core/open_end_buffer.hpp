@@ -53,7 +53,8 @@ class OpenEndBuffer {
 };
 
 // The flow just inside an end: Shepard average of the particles' depth and velocity at one kernel support
-// (2 l of the end particle) inside it, each particle weighted by its footprint V/A and its own kernel.
+// (2 l of the end particle) inside it, each particle weighted by its footprint V/A and its own kernel. Depth 0
+// (dry) when no particle reaches that point.
 EndState interior_state(const ParticleSet& fluid, EndSide side, double end_position_m, const Kernel& kernel);
 
 }  // namespace swesph

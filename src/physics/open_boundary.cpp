@@ -88,6 +88,9 @@ EndCondition open_end_condition(const OpenEndSpec& spec, EndSide side, const End
     return inflow ? EndRegime::SubcriticalInflow : EndRegime::SubcriticalOutflow;
   };
 
+  // A dry end that imposes nothing stays dry: no buffer, nothing enters.
+  if (!(interior.depth_m > 0.0) && !gives_flow && !gives_depth) return {{0.0, 0.0}, EndRegime::SubcriticalOutflow};
+
   // Supercritical inflow as imposed: both characteristics enter, both quantities are imposed.
   if (gives_flow && gives_depth) {
     const EndState imposed{depth, velocity_at(depth)};

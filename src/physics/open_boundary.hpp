@@ -16,7 +16,8 @@
 // An end cannot pull the flow through critical: a subcritical solution that comes out supercritical (a tailwater
 // set below critical depth, an imposed velocity too fast) is replaced by the critical state on R_out; a discharge
 // the interior cannot carry subcritically enters at its own critical depth (the discharge is kept).
-// A supercritical inflow that imposes only one quantity takes the other from the interior.
+// A supercritical inflow that imposes only one quantity takes the other from the interior. A dry end (no water
+// within reach, interior depth 0) that imposes nothing stays dry (depth 0: no buffer).
 #pragma once
 #include <string_view>
 
