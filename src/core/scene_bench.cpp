@@ -58,9 +58,12 @@ std::string bench_cases(const std::vector<std::filesystem::path>& cases, const B
     if (last.still_water)
       norms = fmt::format("surface change {:.1e} m, max \\|u\\| {:.1e} m/s", last.max_surface_change_m,
                           last.max_speed_m_per_s);
-    const double particle_steps = static_cast<double>(last.steps) * static_cast<double>(last.initial_particles);
-    table += fmt::format("| {} | {} | {} | {:.3f} | {:.3g} | {} | {} | {:.1e} |\n", scene.name, last.initial_particles,
-                         last.steps, median, particle_steps / median, norms.empty() ? "-" : norms,
+    const auto particle_steps = static_cast<double>(last.particle_steps);
+    const std::string particles = last.final_particles == last.initial_particles
+                                      ? fmt::format("{}", last.initial_particles)
+                                      : fmt::format("{} ({} at the end)", last.initial_particles, last.final_particles);
+    table += fmt::format("| {} | {} | {} | {:.3f} | {:.3g} | {} | {} | {:.1e} |\n", scene.name, particles, last.steps,
+                         median, particle_steps / median, norms.empty() ? "-" : norms,
                          positions.empty() ? "-" : positions, last.relative_volume_imbalance);
   }
   return table;

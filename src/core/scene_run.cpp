@@ -142,6 +142,7 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
   const ParticleSet& p = sim.particles();
   report.final_particles = p.size();
   report.steps = sim.stats().steps;
+  report.particle_steps = sim.stats().particle_steps;
   report.final_volume = sim.ledger().current;
   report.inflow_volume = sim.ledger().inflow();
   report.outflow_volume = sim.ledger().outflow();
@@ -161,8 +162,7 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
     report.summation_passes_per_step = static_cast<double>(stats.summation_passes) / static_cast<double>(report.steps);
   if (report.steps > 0)
     report.newton_iterations_per_particle_step =
-        static_cast<double>(sim.stats().newton_iterations) /
-        (static_cast<double>(report.steps) * static_cast<double>(report.initial_particles));
+        static_cast<double>(sim.stats().newton_iterations) / static_cast<double>(report.particle_steps);
   report.max_speed_m_per_s = p.velocity_m_per_s.abs().maxCoeff();
   report.still_water = scene.initial.type == InitialStateType::LakeAtRest;
   if (p.size() == static_cast<std::size_t>(initial_surface.size()))

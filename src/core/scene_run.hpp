@@ -30,7 +30,7 @@ struct SteadyReport {
 struct RunReport {
   std::string scene_name, reference_name;
   std::size_t initial_particles = 0, final_particles = 0, grid_points = 0;
-  long long steps = 0;
+  long long steps = 0, particle_steps = 0;
   double wall_time_s = 0.0;
   double initial_volume = 0.0, final_volume = 0.0, inflow_volume = 0.0, outflow_volume = 0.0,
          relative_volume_imbalance = 0.0;

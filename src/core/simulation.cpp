@@ -47,7 +47,7 @@ Simulation::Simulation(Scene scene)
 }
 
 double Simulation::total_volume() const {
-  double sum = 0.0;  // Kahan-free is enough: volumes are summed once per record, ~1e-16 relative each
+  double sum = 0.0;  // Kahan-free is enough: a plain sum of positive volumes is good to ~N 1e-16 relative
   for (Eigen::Index i = 0; i < particles_.volume.size(); ++i) sum += particles_.volume[i];
   return sum;
 }
@@ -104,6 +104,7 @@ void Simulation::compute_rates() {
   // bed-coupled summation (wetted_area_summation.hpp). The bed-gradient form is the textbook plain sum.
   const bool bed_coupled =
       scene_.numerics.surface_gradient != SurfaceGradient::BedGradient && scene_.bed.shape != BedShape::Flat;
+  if (bed_coupled) refresh_ghost_fields(cloud, particles_);  // the previous areas start the iteration
   const SummationStats s = sum_wetted_area(particles_, cloud, kernel_, *section_,
                                            particles_.column("reference_length_m"), summation_, bed_coupled);
   stats_.summation_passes += s.passes;
@@ -167,6 +168,7 @@ void Simulation::step(double dt) {
   kick();
   time_s_ += dt;
   ++stats_.steps;
+  stats_.particle_steps += static_cast<long long>(p.size());
   stats_.min_dt_s = stats_.steps == 1 ? dt : std::min(stats_.min_dt_s, dt);
   stats_.max_dt_s = std::max(stats_.max_dt_s, dt);
 }

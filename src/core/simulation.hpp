@@ -43,6 +43,7 @@ struct VolumeLedger {
 
 struct RunStats {
   long long steps = 0;
+  long long particle_steps = 0;  // sum over steps of the fluid particle count (it changes at open ends)
   long long newton_iterations = 0;
   long long summation_passes = 0;
   long long capped_particles = 0;        // particle-steps with the smoothing length at its cap

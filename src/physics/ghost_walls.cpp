@@ -87,6 +87,7 @@ NeighbourCloud build_neighbour_cloud(const ParticleSet& p, const WallSet& walls)
     const double shift = x(right.back()) - x(right.front()) + length_of(right.back());
     for (std::size_t s : right) add(s, x(s) + shift, 1.0);
   }
+  if (buffer_entries.empty()) return c;  // the ghosts' fields come with refresh_ghost_fields()
   for (auto* field :
        {&c.velocity_m_per_s, &c.wetted_area, &c.depth_m, &c.smoothing_length_m, &c.grad_h_omega, &c.bed_elevation_m})
     field->assign(c.size(), 0.0);
@@ -100,12 +101,12 @@ NeighbourCloud build_neighbour_cloud(const ParticleSet& p, const WallSet& walls)
     c.grad_h_omega[k] = b.grad_h_omega[i];
     c.bed_elevation_m[k] = b.bed_elevation_m[i];
   }
-  refresh_ghost_fields(c, p);  // the particles' current fields, so that the cloud is complete from the start
   return c;
 }
 
 void refresh_ghost_fields(NeighbourCloud& c, const ParticleSet& p) {
   const auto fill = [&](std::vector<double>& out, const Eigen::ArrayXd& column, bool is_velocity) {
+    out.resize(c.size());  // keeps the buffer entries' fields, set when the cloud was built
     for (std::size_t k = 0; k < c.size(); ++k) {
       if (c.source[k] == NeighbourCloud::kBufferEntry) continue;
       out[k] = column[static_cast<Eigen::Index>(c.source[k])] * (is_velocity ? c.velocity_sign[k] : 1.0);

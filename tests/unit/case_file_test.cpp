@@ -535,7 +535,8 @@ TEST(CaseFile, ShippedCasesMatchTheirDefinitions) {
     ASSERT_TRUE(scene.viscosity.has_value());
     const bool steady = scene.channel.left == BoundaryType::Open;
     EXPECT_DOUBLE_EQ(scene.viscosity->alpha, steady ? 2.0 : 1.0);
-    EXPECT_EQ(scene.steady.has_value(), steady && scene.initial.type != InitialStateType::DamBreak);
+    const bool constant_inflow = steady && scene.channel.left_end.flow_value->is_constant();
+    EXPECT_EQ(scene.steady.has_value(), constant_inflow && scene.initial.type != InitialStateType::DamBreak);
   }
 
   const Scene steady_step = load_case(cases / "steady_step.toml");
