@@ -105,12 +105,19 @@ NeighbourCloud build_neighbour_cloud(const ParticleSet& p, const WallSet& walls)
 }
 
 void refresh_ghost_fields(NeighbourCloud& c, const ParticleSet& p) {
+  const std::size_t end_of_real = c.first_real + c.real_count;
   const auto fill = [&](std::vector<double>& out, const Eigen::ArrayXd& column, bool is_velocity) {
     out.resize(c.size());  // keeps the buffer entries' fields, set when the cloud was built
-    for (std::size_t k = 0; k < c.size(); ++k) {
-      if (c.source[k] == NeighbourCloud::kBufferEntry) continue;
-      out[k] = column[static_cast<Eigen::Index>(c.source[k])] * (is_velocity ? c.velocity_sign[k] : 1.0);
-    }
+    // The real particles are one block in their own order; only the ghosts need their source looked up.
+    std::copy(column.data(), column.data() + c.real_count, out.begin() + static_cast<std::ptrdiff_t>(c.first_real));
+    const auto ghosts = [&](std::size_t from, std::size_t to) {
+      for (std::size_t k = from; k < to; ++k) {
+        if (c.source[k] == NeighbourCloud::kBufferEntry) continue;
+        out[k] = column[static_cast<Eigen::Index>(c.source[k])] * (is_velocity ? c.velocity_sign[k] : 1.0);
+      }
+    };
+    ghosts(0, c.first_real);
+    ghosts(end_of_real, c.size());
   };
   fill(c.velocity_m_per_s, p.velocity_m_per_s, true);
   fill(c.wetted_area, p.wetted_area, false);
