@@ -30,10 +30,12 @@ constexpr double kLedgerTolerance = 1e-10;
 constexpr double kEndZone_m = 0.2;    // next to each open end: the buffer junction
 constexpr double kStepZone_m = 0.05;  // 2.5 kernel supports of steady_step's particles either side of its step
 
-// The discharge of the last record of a profile file, read back with netCDF-C.
+// The discharge of the last record of a profile file and the volume ledger of every record, read back with
+// netCDF-C.
 struct DischargeProfile {
   std::vector<double> chainage_m;
   std::vector<float> discharge_m3_per_s;
+  std::vector<double> volume, inflow, outflow;  // per record
 };
 
 DischargeProfile read_last_discharge(const std::filesystem::path& file) {
@@ -52,6 +54,14 @@ DischargeProfile read_last_discharge(const std::filesystem::path& file) {
   nc_get_var_double(id, chainage_var, profile.chainage_m.data());
   const std::size_t start[] = {records - 1, 0}, count[] = {1, points};
   nc_get_vara_float(id, discharge_var, start, count, profile.discharge_m3_per_s.data());
+  for (auto [name, values] :
+       {std::pair{"water_volume", &profile.volume}, std::pair{"cumulative_inflow_volume", &profile.inflow},
+        std::pair{"cumulative_outflow_volume", &profile.outflow}}) {
+    int variable = 0;
+    EXPECT_EQ(nc_inq_varid(id, name, &variable), NC_NOERR) << name;
+    values->resize(records);
+    nc_get_var_double(id, variable, values->data());
+  }
   nc_close(id);
   return profile;
 }
@@ -71,7 +81,7 @@ class SteadyFlow : public testing::ScratchDirectoryTest {
   // final record below `l2_bar`, and a discharge uniform within 1 % of q on the grid outside `shock_zone_m` of
   // the exact shock (if any) and of a bed step at `step_m` (a stationary discontinuity, like a shock), and
   // outside the 0.2 m next to each open end (one kernel support of the coarsest cases' particles), where particles
-  // pass between buffer and channel: measured there up to 1.5 % (hump_goutal_shock, 0.125 m from its outlet).
+  // pass between buffer and channel.
   const RecordReport& check_steady(const RunReport& report, double l2_bar, double discharge_m3_per_s,
                                    double shock_zone_m = 0.0, double step_m = std::nan(""),
                                    double uniformity = kDischargeUniformity) {
@@ -88,6 +98,12 @@ class SteadyFlow : public testing::ScratchDirectoryTest {
               << ")\n";
 
     const DischargeProfile profile = read_last_discharge(report.output);
+    // The ledger as the file holds it: initial + in - out = volume at every record.
+    for (std::size_t k = 0; k < profile.volume.size(); ++k) {
+      const double initial = profile.volume[k] + profile.outflow[k] - profile.inflow[k];
+      EXPECT_NEAR(initial, report.initial_volume, kLedgerTolerance * (report.initial_volume + profile.inflow[k]))
+          << "record " << k;
+    }
     const double shock = record.exact_shock_position_m.value_or(std::nan(""));
     double worst = 0.0, worst_at = 0.0;
     const double length_m = profile.chainage_m.back();
@@ -136,8 +152,9 @@ TEST_F(SteadyFlow, GoutalTranscriticalMatchesBernoulli) {
 }
 
 // SHORT OF THE ISSUE'S BAR here: the subcritical reach behind this shock carries lattice noise radiated by the
-// shock, and its discharge deviates by up to 1.46 % (measured; 1.04 % with steady.tolerance = 5e-4; viscosity beta
-// 1 or 2 does not help), not 1 %. Held at 2 % as a regression guard; README "Known limits" says so.
+// shock, and its discharge deviates by up to 1.54 % (measured; 1.04-1.46 % in other snapshots, also with
+// steady.tolerance = 5e-4; viscosity beta 1 or 2 does not help), not 1 %. Held at 2 % as a regression guard;
+// README "Known limits" says so.
 TEST_F(SteadyFlow, GoutalShockSitsWithinATenthOfAMetre) {
   const RecordReport& record = check_steady(run("hump_goutal_shock"), kPaperL2Hump, 0.18, 0.5, std::nan(""), 0.02);
   ASSERT_TRUE(record.shock_position_m && record.exact_shock_position_m);
