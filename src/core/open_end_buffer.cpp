@@ -5,8 +5,8 @@
 
 namespace swesph {
 
-OpenEndBuffer::OpenEndBuffer(EndSide side, double end_position_m, double spawn_volume, double smoothing_ratio)
-    : side_(side), end_m_(end_position_m), spawn_volume_(spawn_volume), smoothing_ratio_(smoothing_ratio) {}
+OpenEndBuffer::OpenEndBuffer(EndSide side, double end_position_m, double spawn_spacing_m, double smoothing_ratio)
+    : side_(side), end_m_(end_position_m), spawn_spacing_m_(spawn_spacing_m), smoothing_ratio_(smoothing_ratio) {}
 
 void OpenEndBuffer::drift(double dt_s) { buffer_.position_m += dt_s * condition_.state.velocity_m_per_s; }
 
@@ -48,6 +48,8 @@ double OpenEndBuffer::layer_depth_m(const ParticleSet& fluid, double spacing_m, 
   // the fluid particles near the end and the buffer's own, with a spacing to spare.
   double longest = smoothing_length_m;
   const std::size_t n = fluid.size();
+  // The end particles whose supports can reach beyond the end: at l/dx <= 3 (the case file's cap) a support of
+  // 2 l spans at most 6 spacings, so 8 particles cover it.
   const std::size_t near = std::min<std::size_t>(n, 8);
   for (std::size_t k = 0; k < near; ++k) {
     const std::size_t i = side_ == EndSide::Left ? k : n - 1 - k;
@@ -75,7 +77,7 @@ void OpenEndBuffer::update(const EndCondition& condition, const ParticleSet& flu
   // V/A_B that the boundary depth gives its volume, so that the sums see the imposed depth (in SPH the pressure
   // acts through the particle density, not the depth a particle is labelled with). An inflow's buffer moves in
   // with the boundary velocity and is refilled at its outer edge at the spawn volume's spacing.
-  const double volume = outflow ? fluid.volume[end_particle] : spawn_volume_;
+  const double volume = outflow ? fluid.volume[end_particle] : end_area * spawn_spacing_m_;
   const double spacing = volume / end_area;
   const double layer = layer_depth_m(fluid, spacing, smoothing_ratio_ * spacing);
   if (outflow) buffer_.resize(0);
@@ -97,6 +99,9 @@ void OpenEndBuffer::update(const EndCondition& condition, const ParticleSet& flu
   } else {
     outermost = end_m_ - 0.5 * n * spacing;
   }
+  // Never inside the channel: water there would be booked as inflow on the next step (a dry reach next to the
+  // end would fill at once). The first new particle then stands half a spacing beyond the end.
+  if (outward_distance(outermost + n * spacing) <= 0.0) outermost = end_m_ - 0.5 * n * spacing;
   const std::size_t kept = buffer_.size();
   std::vector<double> spawned;
   while (outward_distance(outermost) < layer) {
@@ -136,7 +141,8 @@ EndState interior_state(const ParticleSet& fluid, EndSide side, double end_posit
     const Eigen::Index i = at(k);
     const double l = fluid.smoothing_length_m[i];
     const double r = fluid.position_m[i] - probe;
-    if (inward * r > 2.0 * Kernel::support_factor * l) break;  // well past the probe (sorted): done
+    // Sorted from the end inwards: once a particle is two supports past the probe, no later one reaches it.
+    if (inward * r > 2.0 * Kernel::support_factor * l) break;
     const double w = kernel.value(r, l) * fluid.volume[i] / fluid.wetted_area[i];
     weight_sum += w;
     depth_sum += w * fluid.depth_m[i];

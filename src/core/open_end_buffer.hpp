@@ -3,8 +3,9 @@
 // A layer of particles outside the channel, at least one kernel support deep, carries the boundary state
 // (physics/open_boundary.hpp) into the sums: each has the boundary depth and velocity and moves with that
 // velocity; it is not integrated. At an inflow, a buffer particle that crosses into the channel becomes fluid and
-// new buffer particles are spawned at the outer edge, one spacing s = V / A_B beyond the outermost, so the inflow
-// delivers V u_B / s = A_B u_B, the imposed discharge, without gaps or clumps. At an outflow, a fluid particle
+// new buffer particles are spawned at the outer edge, one spacing s beyond the outermost, each holding the volume
+// V = A_B s of the boundary depth at that moment, so the inflow delivers V u_B / s = A_B u_B, the imposed
+// discharge, without gaps or clumps (s is the end particle's initial spacing). At an outflow, a fluid particle
 // that leaves is booked and removed, and the buffer is laid out afresh each step as a lattice continuing from the
 // end particle at the spacing V / A_B of the boundary depth: the sums see the imposed depth, and the junction has
 // neither gap nor clump. Every crossing of the end is counted with its volume.
@@ -24,8 +25,8 @@ struct EndCrossings {
 
 class OpenEndBuffer {
  public:
-  // spawn_volume: the volume of each new buffer particle; smoothing_ratio: l = ratio V / A.
-  OpenEndBuffer(EndSide side, double end_position_m, double spawn_volume, double smoothing_ratio);
+  // spawn_spacing_m: the spacing of new inflow buffer particles; smoothing_ratio: l = ratio V / A.
+  OpenEndBuffer(EndSide side, double end_position_m, double spawn_spacing_m, double smoothing_ratio);
 
   EndSide side() const { return side_; }
   double end_position_m() const { return end_m_; }
@@ -46,7 +47,7 @@ class OpenEndBuffer {
 
   EndSide side_;
   double end_m_;
-  double spawn_volume_;
+  double spawn_spacing_m_;
   double smoothing_ratio_;
   EndCondition condition_;
   ParticleSet buffer_;  // ascending position

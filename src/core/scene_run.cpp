@@ -137,6 +137,11 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
   } catch (const InstabilityError& e) {
     report.failure = e.what();
   }
+  if (monitor && monitor->steady()) {
+    const SteadyStateMonitor::WindowMeans& means = monitor->last_window();
+    writer.write_steady_means(means.water_depth_m, means.velocity_m_per_s, means.discharge_m3_per_s, means.start_s,
+                              means.end_s);
+  }
   writer.close();
 
   const ParticleSet& p = sim.particles();
@@ -163,7 +168,7 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
   if (report.steps > 0)
     report.newton_iterations_per_particle_step =
         static_cast<double>(sim.stats().newton_iterations) / static_cast<double>(report.particle_steps);
-  report.max_speed_m_per_s = p.velocity_m_per_s.abs().maxCoeff();
+  report.max_speed_m_per_s = p.size() > 0 ? p.velocity_m_per_s.abs().maxCoeff() : 0.0;
   report.still_water = scene.initial.type == InitialStateType::LakeAtRest;
   if (p.size() == static_cast<std::size_t>(initial_surface.size()))
     report.max_surface_change_m = (p.depth_m + p.bed_elevation_m - initial_surface).abs().maxCoeff();
@@ -210,7 +215,8 @@ std::string format_report(const RunReport& r) {
   for (const RecordReport& rec : r.records) {
     if (r.reference_name.empty()) break;
     if (!rec.at_particles) {
-      s += fmt::format("  t = {:g} s: no reference valid\n", rec.time_s);
+      s += fmt::format("  t = {:g} s: {}\n", rec.time_s,
+                       r.steady ? "(a steady solution: compared at the final record only)" : "no reference valid");
       continue;
     }
     const auto line = [](const char* where, const ErrorNorms& n) {

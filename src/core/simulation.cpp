@@ -32,12 +32,10 @@ Simulation::Simulation(Scene scene)
     const double end_x = side == EndSide::Left ? 0.0 : scene_.channel.length_m;
     const EndState inside = interior_state(particles_, side, end_x, kernel_);
     incoming = riemann_invariant(inside, -outward_normal(side), scene_.gravity_m_per_s2);
-    // New particles at the initial spacing of the end particle, filled to the boundary depth: an inflow much
-    // shallower than the initial water (a jet into a tailwater pool) is resolved as finely as the start.
+    // New particles at the initial spacing of the end particle, filled to the boundary depth of their moment: an
+    // inflow much shallower than the initial water (a jet into a tailwater pool) is resolved as finely as the start.
     const Eigen::Index end = side == EndSide::Left ? 0 : particles_.position_m.size() - 1;
-    const double spacing = particles_.volume[end] / particles_.wetted_area[end];
-    const double boundary_depth = end_condition(side, inside).state.depth_m;
-    buffer.emplace(side, end_x, section_->area_m2(boundary_depth, end_x) * spacing, scene_.particles.smoothing_ratio);
+    buffer.emplace(side, end_x, particles_.volume[end] / particles_.wetted_area[end], scene_.particles.smoothing_ratio);
   };
   open_buffer(scene_.channel.left, EndSide::Left, left_buffer_, left_incoming_invariant_);
   open_buffer(scene_.channel.right, EndSide::Right, right_buffer_, right_incoming_invariant_);
@@ -153,13 +151,14 @@ void Simulation::step(double dt) {
   for (auto* b : {&left_buffer_, &right_buffer_}) {
     if (!*b) continue;
     (*b)->drift(dt);
-    const auto before = static_cast<Eigen::Index>(p.size());
     (*b)->exchange(p, (*b)->side() == EndSide::Left ? ledger_.left : ledger_.right);
-    // Particles that entered from the buffer come last: their own smoothing length is the reference for the cap.
-    Eigen::ArrayXd& reference_length = p.column("reference_length_m");
-    for (Eigen::Index i = before; i < reference_length.size(); ++i)
-      if (reference_length[i] == 0.0) reference_length[i] = p.smoothing_length_m[i];
   }
+  // Particles that entered from a buffer have no reference length yet (the column starts at zero): their own
+  // smoothing length is the reference for the cap.
+  Eigen::ArrayXd& reference_length = p.column("reference_length_m");
+  for (Eigen::Index i = 0; i < reference_length.size(); ++i)
+    if (reference_length[i] == 0.0) reference_length[i] = p.smoothing_length_m[i];
+  if (p.size() == 0) throw InstabilityError(fmt::format("t = {:.6g} s: every particle has left the channel", time_s_));
   for (Eigen::Index i = 0; i < p.position_m.size(); ++i)
     p.bed_elevation_m[i] = bathymetry_.elevation_m(p.position_m[i]);
   p.sort_by_position();
@@ -190,8 +189,6 @@ void Simulation::remove_outflow() {
     }
   }
   if (any) particles_.erase(leaving);
-  if (particles_.size() == 0)
-    throw InstabilityError(fmt::format("t = {:.6g} s: every particle has left the channel", time_s_));
 }
 
 void Simulation::check_state() const {

@@ -48,7 +48,7 @@ struct RunStats {
   long long summation_passes = 0;
   long long capped_particles = 0;        // particle-steps with the smoothing length at its cap
   long long unconverged_summations = 0;  // depth solves that stopped at an iteration cap
-  long long particles_removed = 0;
+  long long particles_removed = 0;  // through free outfalls (open ends book theirs in the VolumeLedger)
   double min_dt_s = 0.0, max_dt_s = 0.0;
 };
 

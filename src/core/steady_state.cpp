@@ -9,30 +9,44 @@ SteadyStateMonitor::SteadyStateMonitor(const SteadySpec& spec, std::size_t grid_
     : spec_(spec),
       depth_sum_(grid_points, 0.0),
       discharge_sum_(grid_points, 0.0),
-      previous_depth_mean_(grid_points, 0.0),
-      previous_discharge_mean_(grid_points, 0.0),
+      velocity_sum_(grid_points, 0.0),
+      wet_samples_(grid_points, 0),
       depth_residual_(std::numeric_limits<double>::infinity()),
-      discharge_residual_(std::numeric_limits<double>::infinity()) {}
+      discharge_residual_(std::numeric_limits<double>::infinity()) {
+  last_window_.water_depth_m.assign(grid_points, 0.0);
+  last_window_.discharge_m3_per_s.assign(grid_points, 0.0);
+  last_window_.velocity_m_per_s.assign(grid_points, std::numeric_limits<double>::quiet_NaN());
+}
 
 void SteadyStateMonitor::add_sample(double time_s, const ProfileFields& grid) {
   for (std::size_t k = 0; k < depth_sum_.size(); ++k) {
     depth_sum_[k] += grid.water_depth_m[k];
     const double q = grid.discharge_m3_per_s[k];
     discharge_sum_[k] += std::isnan(q) ? 0.0 : q;
+    if (!std::isnan(grid.velocity_m_per_s[k])) {
+      velocity_sum_[k] += grid.velocity_m_per_s[k];
+      ++wet_samples_[k];
+    }
   }
   if (++samples_ < kSamplesPerWindow) return;
 
   double depth_change = 0.0, discharge_change = 0.0, depth_scale = 0.0, discharge_scale = 0.0;
+  WindowMeans& means = last_window_;  // the previous window's, until overwritten here
   for (std::size_t k = 0; k < depth_sum_.size(); ++k) {
     const double depth = depth_sum_[k] / samples_, discharge = discharge_sum_[k] / samples_;
-    depth_change += std::pow(depth - previous_depth_mean_[k], 2);
-    discharge_change += std::pow(discharge - previous_discharge_mean_[k], 2);
+    depth_change += std::pow(depth - means.water_depth_m[k], 2);
+    discharge_change += std::pow(discharge - means.discharge_m3_per_s[k], 2);
     depth_scale = std::max(depth_scale, depth);
     discharge_scale = std::max(discharge_scale, std::abs(discharge));
-    previous_depth_mean_[k] = depth;
-    previous_discharge_mean_[k] = discharge;
-    depth_sum_[k] = discharge_sum_[k] = 0.0;
+    means.water_depth_m[k] = depth;
+    means.discharge_m3_per_s[k] = discharge;
+    means.velocity_m_per_s[k] =
+        wet_samples_[k] > 0 ? velocity_sum_[k] / wet_samples_[k] : std::numeric_limits<double>::quiet_NaN();
+    depth_sum_[k] = discharge_sum_[k] = velocity_sum_[k] = 0.0;
+    wet_samples_[k] = 0;
   }
+  means.start_s = window_start_s_;
+  means.end_s = window_start_s_ = time_s;
   samples_ = 0;
   const auto points = static_cast<double>(depth_sum_.size());
   depth_change = std::sqrt(depth_change / points);
@@ -40,7 +54,9 @@ void SteadyStateMonitor::add_sample(double time_s, const ProfileFields& grid) {
   if (++windows_ < 2) return;
   depth_residual_ = depth_scale > 0.0 ? depth_change / depth_scale : 0.0;
   discharge_residual_ = discharge_scale > 0.0 ? discharge_change / discharge_scale : 0.0;
-  if (!steady_ && depth_residual_ < spec_.tolerance && discharge_residual_ < spec_.tolerance) {
+  const bool quiet = depth_residual_ < spec_.tolerance && discharge_residual_ < spec_.tolerance;
+  quiet_windows_ = quiet ? quiet_windows_ + 1 : 0;
+  if (!steady_ && quiet_windows_ >= kQuietWindows) {
     steady_ = true;
     steady_time_s_ = time_s;
   }

@@ -130,6 +130,8 @@ void NetcdfFile::define_fill_value(VariableId variable, signed char fill_value) 
 
 void NetcdfFile::end_definitions() { check(nc_enddef(ncid_), global_attributes, "leaving define mode"); }
 
+void NetcdfFile::redefine() { check(nc_redef(ncid_), global_attributes, "entering define mode again"); }
+
 void NetcdfFile::put_attribute(VariableId variable, std::string_view name, std::string_view text) {
   check(nc_put_att_text(ncid_, variable.value, std::string(name).c_str(), text.size(), text.data()), variable,
         fmt::format("writing text attribute '{}'", name));

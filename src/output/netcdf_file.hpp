@@ -65,6 +65,7 @@ class NetcdfFile {
   void define_fill_value(VariableId variable, double fill_value);
   void define_fill_value(VariableId variable, signed char fill_value);
   void end_definitions();  // nc_enddef: leave define mode
+  void redefine();         // nc_redef: back into define mode (netCDF-4: variables can be added after data)
 
   // --- attributes (allowed in define mode; in data mode only as netCDF-4 permits) ---
   // Text attributes are stored as NC_CHAR and must be ASCII: callers should pass them through ascii_only().

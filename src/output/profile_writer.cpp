@@ -238,6 +238,57 @@ void ProfileWriter::check_record(double time_s, const ProfileFields& fields) con
   }
 }
 
+void ProfileWriter::write_steady_means(std::span<const double> depth_m, std::span<const double> velocity_m_per_s,
+                                       std::span<const double> discharge_m3_per_s, double start_s, double end_s) {
+  for (const auto field : {depth_m, velocity_m_per_s, discharge_m3_per_s}) {
+    if (field.size() != chainage_count_)
+      throw std::invalid_argument(
+          fmt::format("write_steady_means: {} values for {} chainage points", field.size(), chainage_count_));
+  }
+  file_.redefine();
+  const DimensionId bounds_dimension = file_.define_dimension("nv", 2);
+  const VariableId time = file_.define_variable("steady_time", NC_DOUBLE, std::span<const DimensionId>{});
+  file_.put_attribute(time, "standard_name", "time");
+  file_.put_attribute(time, "long_name", "time of the steady window (its end)");
+  file_.put_attribute(time, "units", "seconds since 1970-01-01 00:00:00");
+  file_.put_attribute(time, "calendar", "standard");
+  file_.put_attribute(time, "bounds", "steady_time_bounds");
+  const VariableId bounds = file_.define_variable("steady_time_bounds", NC_DOUBLE, std::array{bounds_dimension});
+  struct Mean {
+    const char* name;
+    const char* standard_name;
+    const char* long_name;
+    const char* units;
+    std::span<const double> values;
+  };
+  const std::array<Mean, 3> means{{
+      {"steady_water_depth", "sea_floor_depth_below_sea_surface", "water depth, mean over the steady window", "m",
+       depth_m},
+      {"steady_velocity", "sea_water_x_velocity", "depth-averaged velocity, mean over the steady window", "m s-1",
+       velocity_m_per_s},
+      {"steady_discharge", "water_volume_transport_in_river_channel", "discharge, mean over the steady window",
+       "m3 s-1", discharge_m3_per_s},
+  }};
+  std::vector<VariableId> variables;
+  for (const Mean& mean : means) {
+    const VariableId variable = file_.define_variable(mean.name, NC_FLOAT, std::array{chainage_dimension_});
+    file_.define_fill_value(variable, field_fill_value);
+    file_.put_attribute(variable, "standard_name", mean.standard_name);
+    file_.put_attribute(variable, "long_name", mean.long_name);
+    file_.put_attribute(variable, "units", mean.units);
+    file_.put_attribute(variable, "coordinates", "steady_time");
+    file_.put_attribute(variable, "cell_methods", "steady_time: mean");
+    variables.push_back(variable);
+  }
+  file_.end_definitions();
+  file_.put_values(time, std::span<const double>(&end_s, 1));
+  file_.put_values(bounds, std::array{start_s, end_s});
+  for (std::size_t k = 0; k < means.size(); ++k)
+    file_.put_values(variables[k],
+                     with_fill_values(std::vector<double>(means[k].values.begin(), means[k].values.end())));
+  file_.sync();
+}
+
 void ProfileWriter::write_record(double time_s, const ProfileFields& fields, const VolumeRecord& volumes) {
   check_record(time_s, fields);
   const std::array<std::size_t, 1> time_start{records_written_};

@@ -3,7 +3,8 @@
 //   dims:  time (unlimited), chainage (N)
 //   vars:  time(time), chainage(chainage), mesh1d_node_z(chainage),
 //          water_depth, water_surface_elevation, velocity, discharge, wet (time, chainage),
-//          water_volume, cumulative_inflow_volume, cumulative_outflow_volume (time): the volume ledger
+//          water_volume, cumulative_inflow_volume, cumulative_outflow_volume (time): the volume ledger;
+//          steady_water_depth, steady_velocity, steady_discharge (chainage): steady-window means, if steady
 // Every record is followed by nc_sync, so a killed run keeps every record it wrote.
 // The UGRID 1D mesh, the centreline geometry and the crs variable are a later issue: they will be defined in the
 // constructor from new, defaulted Metadata members, so that callers of this interface do not change.
@@ -43,6 +44,12 @@ class ProfileWriter {
   // Appends one record and syncs it to disk. time_s: seconds since the scene start, strictly increasing.
   // Every field must have one value per chainage point; NaN values are written as _FillValue.
   void write_record(double time_s, const ProfileFields& fields, const VolumeRecord& volumes = {});
+
+  // The steady profile: means over the run's last steady window [start_s, end_s] of depth, velocity and discharge
+  // at every chainage point, written once, as steady_water_depth, steady_velocity, steady_discharge (chainage) with
+  // cell_methods "steady_time: mean" over a scalar steady_time coordinate with bounds (CF 1.8 section 7.3).
+  void write_steady_means(std::span<const double> depth_m, std::span<const double> velocity_m_per_s,
+                          std::span<const double> discharge_m3_per_s, double start_s, double end_s);
 
   std::size_t records_written() const { return records_written_; }
 

@@ -113,23 +113,32 @@ SceneReference stationary_jump_for(const Scene& scene) {
 
 SceneReference reference_for(const Scene& scene, StepClosure closure) {
   SceneReference ref;
-  if (scene.channel.left == BoundaryType::Open && scene.channel.right == BoundaryType::Open &&
-      scene.initial.type != InitialStateType::DamBreak)
-    return steady_reference_for(scene);
-  if (scene.initial.type == InitialStateType::DamBreak && scene.bed.shape == BedShape::Flat && !scene.friction &&
-      (scene.initial.upstream_velocity_m_per_s != 0.0 || scene.initial.downstream_velocity_m_per_s != 0.0))
-    return stationary_jump_for(scene);
   const double length = scene.channel.length_m;
   const InitialSpec& init = scene.initial;
   const double g = scene.gravity_m_per_s2;
-  if (init.type == InitialStateType::LakeAtRest) {
-    Bathymetry bed(scene.bed);
-    ref.solution =
-        std::make_unique<StillWater>(init.surface_elevation_m, [bed](double x) { return bed.elevation_m(x); });
+  const bool frictionless = !scene.friction || scene.friction->manning_n == 0.0;
+  switch (init.type) {
+    case InitialStateType::LakeAtRest: {
+      Bathymetry bed(scene.bed);
+      ref.solution =
+          std::make_unique<StillWater>(init.surface_elevation_m, [bed](double x) { return bed.elevation_m(x); });
+      return ref;
+    }
+    case InitialStateType::FlatSurfaceFlow:
+    case InitialStateType::UniformDepthFlow:  // steady flows between two open ends; otherwise none
+      if (scene.channel.left == BoundaryType::Open && scene.channel.right == BoundaryType::Open)
+        return steady_reference_for(scene);
+      return ref;
+    case InitialStateType::DamBreak:
+      break;
+  }
+  // A moving Riemann problem: covered only as the stationary frictionless jump on a flat bed.
+  if (init.upstream_velocity_m_per_s != 0.0 || init.downstream_velocity_m_per_s != 0.0) {
+    if (scene.bed.shape == BedShape::Flat && frictionless) return stationary_jump_for(scene);
     return ref;
   }
   // The dam-break solutions are frictionless; with Manning friction the scene has no exact solution.
-  if (scene.friction && scene.friction->manning_n > 0.0) return ref;
+  if (!frictionless) return ref;
   if (scene.bed.shape == BedShape::Flat) {
     if (init.downstream_depth_m == 0.0) {
       auto ritter = std::make_unique<RitterDamBreak>(init.upstream_depth_m, init.dam_position_m, g);

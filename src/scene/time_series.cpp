@@ -118,7 +118,8 @@ class Reader {
                              field, column));
     }
     if (error != std::errc() || stop != end) {
-      fail(line, fmt::format("'{}' in column '{}' is not a number", field, column));
+      fail(line, fmt::format("'{}' in column '{}' is not a number; allowed: a decimal number such as 4.42 or 1e-3",
+                             field, column));
     }
     if (!std::isfinite(value)) fail(line, fmt::format("'{}' in column '{}' is not finite ({})", field, column, value));
     return value;
@@ -189,7 +190,10 @@ TimeSeries load_time_series(const std::filesystem::path& file, std::string_view 
     }
 
     if (fields.size() != field_count) {
-      reader.fail(line_number, fmt::format("line has {} fields, the header has {}", fields.size(), field_count));
+      reader.fail(
+          line_number,
+          fmt::format("line has {} fields, the header has {}; allowed: one value per header column, comma-separated",
+                      fields.size(), field_count));
     }
     const double time = reader.number(line_number, fields[*time_index], kTimeColumn);
     const double value = reader.number(line_number, fields[*value_index], value_column);

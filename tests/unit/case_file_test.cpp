@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "scene/parameter_table.hpp"
+#include "support/scratch_directory_test.hpp"
 
 namespace swesph {
 namespace {
@@ -535,7 +536,8 @@ TEST(CaseFile, ShippedCasesMatchTheirDefinitions) {
     ASSERT_TRUE(scene.viscosity.has_value());
     const bool steady = scene.channel.left == BoundaryType::Open;
     EXPECT_DOUBLE_EQ(scene.viscosity->alpha, steady ? 2.0 : 1.0);
-    const bool constant_inflow = steady && scene.channel.left_end.flow_value->is_constant();
+    const bool constant_inflow =
+        steady && scene.channel.left_end.flow_value && scene.channel.left_end.flow_value->is_constant();
     EXPECT_EQ(scene.steady.has_value(), constant_inflow && scene.initial.type != InitialStateType::DamBreak);
   }
 
@@ -545,10 +547,10 @@ TEST(CaseFile, ShippedCasesMatchTheirDefinitions) {
   ASSERT_TRUE(steady_step.channel.left_end.flow_value && steady_step.channel.right_end.depth_m);
   EXPECT_DOUBLE_EQ(steady_step.channel.left_end.flow_value->at(0.0), 4.8246);
   EXPECT_DOUBLE_EQ(steady_step.channel.right_end.depth_m->at(0.0), 3.27);
-  for (const char* hump : {"hump_paper_1.toml", "hump_paper_2.toml", "hump_paper_3.toml", "hump_goutal_subcritical.toml",
-                           "hump_goutal_transcritical.toml", "hump_goutal_shock.toml", "hydraulic_jump_fr2.3.toml",
-                           "hydraulic_jump_fr4.23.toml", "hydraulic_jump_fr5.74.toml", "hydraulic_jump_fr7.0.toml",
-                           "hydraulic_jump_frictionless.toml"}) {
+  for (const char* hump : {"hump_paper_1.toml", "hump_paper_2.toml", "hump_paper_3.toml",
+                           "hump_goutal_subcritical.toml", "hump_goutal_transcritical.toml", "hump_goutal_shock.toml",
+                           "hydraulic_jump_fr2.3.toml", "hydraulic_jump_fr4.23.toml", "hydraulic_jump_fr5.74.toml",
+                           "hydraulic_jump_fr7.0.toml", "hydraulic_jump_frictionless.toml"}) {
     SCOPED_TRACE(hump);
     EXPECT_EQ(load_case(cases / hump).particles.count, 400);
   }
@@ -614,7 +616,8 @@ TEST(ParameterTable, ControllingOptionComesBeforeTheKeysItSwitches) {
     std::size_t matching = 0;  // every value the condition names is one of the controller's choices
     for (const auto choice : controller->choices) matching += parameters[i].applies_when->holds(choice) ? 1 : 0;
     EXPECT_EQ(matching, static_cast<std::size_t>(std::count(parameters[i].applies_when->equals.begin(),
-                                                            parameters[i].applies_when->equals.end(), '|')) + 1);
+                                                            parameters[i].applies_when->equals.end(), '|')) +
+                            1);
   }
 }
 
@@ -633,6 +636,93 @@ TEST(ParameterTable, ListingAndMarkdownNameEveryParameter) {
   EXPECT_CONTAINS(markdown, "| `numerics.cfl` | - | 0.6 | (0, 1] |");
   EXPECT_CONTAINS(markdown, "| `channel.section` |  | \"unit_width\" | \"unit_width\" \\| \"rectangular\" |");
   EXPECT_CONTAINS(markdown, "| `bed.step_position` | m | required if bed.shape = \"step\" |");
+}
+
+}  // namespace
+}  // namespace swesph
+
+namespace swesph {
+namespace {
+
+// Open ends (scene/case_file.cpp open_end): an open channel with a discharge in and a depth out; the base case's
+// channel table gains the ends (appended after [output], so earlier line numbers hold).
+std::string open_case(std::string_view ends) {
+  return with("length = 200.0", "length = 200.0\nleft_boundary = \"open\"\nright_boundary = \"open\"") +
+         std::string(ends);
+}
+
+TEST(CaseFile, ReadsOpenEndsWithConstantValues) {
+  const Scene s = parse_case(open_case("[left_end]\ndischarge = 4.42\n[right_end]\ndepth = 2.0\n"), "case.toml");
+  EXPECT_EQ(s.channel.left, BoundaryType::Open);
+  EXPECT_EQ(s.channel.left_end.flow, ImposedFlow::Discharge);
+  EXPECT_DOUBLE_EQ(s.channel.left_end.flow_value->at(17.0), 4.42);
+  EXPECT_FALSE(s.channel.left_end.depth_m.has_value());
+  EXPECT_EQ(s.channel.right_end.flow, ImposedFlow::None);
+  EXPECT_DOUBLE_EQ(s.channel.right_end.depth_m->at(0.0), 2.0);
+}
+
+TEST(CaseFile, RejectsAConstantAndASeriesForOneQuantity) {
+  const std::string message = error_of(open_case("[left_end]\ndischarge = 4.42\ndischarge_series = \"q.csv\"\n"));
+  EXPECT_CONTAINS(message, "case.toml:");
+  EXPECT_CONTAINS(
+      message, "both left_end.discharge and left_end.discharge_series are given; an end takes one: remove one of them");
+}
+
+TEST(CaseFile, RejectsADischargeAndAVelocityAtOneEnd) {
+  const std::string message = error_of(open_case("[right_end]\ndischarge = 1.0\nvelocity = 0.5\n"));
+  EXPECT_CONTAINS(message,
+                  "[right_end] gives both a discharge and a velocity; an end imposes at most one flow "
+                  "quantity (and a depth): remove one");
+}
+
+TEST(CaseFile, RejectsAnEndTableOnAWall) {
+  const std::string message = error_of(std::string(kBase) + "[left_end]\ndepth = 1.0\n");
+  EXPECT_CONTAINS(message,
+                  "left_end.depth applies only if channel.left_boundary = \"open\" (here "
+                  "channel.left_boundary = \"wall\"); remove it or set channel.left_boundary = \"open\"");
+}
+
+TEST(CaseFile, RejectsANonPositiveImposedDepth) {
+  const std::string message = error_of(open_case("[right_end]\ndepth = 0.0\n"));
+  EXPECT_CONTAINS(message, "right_end.depth = 0 is out of range; allowed: > 0 m");
+}
+
+class CaseFileSeries : public testing::ScratchDirectoryTest {};
+
+// A series file is read relative to the case file's folder, and its errors name the key, the file and the line.
+TEST_F(CaseFileSeries, ReadsAHydrographBesideTheCaseAndNamesTheKeyInItsErrors) {
+  const auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(output_dir_ / name) << text;
+    return output_dir_ / name;
+  };
+  write("flood.csv", "# hydrograph\ntime, discharge\n0, 1.0\n60, 3.0\n");
+  const auto good = write("good.toml", open_case("[left_end]\ndischarge_series = \"flood.csv\"\n"));
+  const Scene s = load_case(good);
+  EXPECT_DOUBLE_EQ(s.channel.left_end.flow_value->at(30.0), 2.0);
+
+  write("bad.csv", "time, discharge\n0, 1.0\n60, 3.0\n40, 2.0\n");
+  const auto bad = write("bad.toml", open_case("[left_end]\ndischarge_series = \"bad.csv\"\n"));
+  try {
+    load_case(bad);
+    ADD_FAILURE() << "expected a CaseError";
+  } catch (const CaseError& error) {
+    const std::string message = error.what();
+    EXPECT_CONTAINS(message, bad.string() + ":");
+    EXPECT_CONTAINS(message, "left_end.discharge_series = \"bad.csv\": ");
+    EXPECT_CONTAINS(message,
+                    (output_dir_ / "bad.csv").string() +
+                        ":4: time 40 s is not after the previous time 60 s; allowed: strictly increasing times");
+  }
+}
+
+TEST(CaseFile, RejectsAFlowingSurfaceBelowTheCrest) {
+  const std::string text =
+      with("type = \"dam_break\"\ndam_position = 100.0\nupstream_depth = 10.0\ndownstream_depth = 1.0",
+           "type = \"flat_surface_flow\"\nsurface_elevation = 0.1\ndischarge = 0.18\n\n") +
+      "[bed]\nshape = \"parabolic_bump\"\nbump_centre = 100.0\nbump_half_width = 2.0\nbump_height = 0.2\n";
+  const std::string message = error_of(text);
+  EXPECT_CONTAINS(message, "initial.surface_elevation = 0.1 m leaves the bed dry at its highest point (0.2 m)");
+  EXPECT_CONTAINS(message, "allowed: above 0.2 m");
 }
 
 }  // namespace

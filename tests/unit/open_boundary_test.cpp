@@ -244,11 +244,9 @@ TEST(OpenBoundary, TooLowTailwaterIsLimitedToCritical) {
 // open_boundary.cpp with_discharge: at x = 0 the subcritical root of u_B - 2 c_B = R_out with u_B d_B = q exists only
 // while R_out <= -c_crit, c_crit = (q g)^(1/3) (u - 2c falls from -c_crit at critical depth). q = 8 m^2/s into the
 // 0.5 m, 0.5 m/s interior (R_out = -3.93 m/s, c_crit = 4.28 m/s) has none: the end gives a critical inflow, flagged
-// critical_limited, and counts as subcritical. q = 2 m^2/s (c_crit = 2.70 m/s) is carried subcritically. Which
-// critical state is taken is not pinned here: the code keeps q at the critical depth (q^2/g)^(1/3) (so
-// u_B - 2 c_B = -c_crit, not R_out), while the summary in open_boundary.hpp says "the critical state on R_out"
-// (c_B = -R_out, a smaller discharge); see the report. Measured: d_B = 1.8686 m, u_B = c_B = 4.2814 m/s to 9e-16,
-// u_B d_B = 8 exactly, u_B - 2 c_B = -4.28 vs R_out = -3.93 m/s.
+// critical_limited, and counts as subcritical. q = 2 m^2/s (c_crit = 2.70 m/s) is carried subcritically. The
+// discharge is kept: it enters at its own critical depth (q^2/g)^(1/3) (open_boundary.hpp), so u_B - 2 c_B =
+// -c_crit, not R_out. Measured: d_B = 1.8686 m, u_B = c_B = 4.2814 m/s to 9e-16, u_B d_B = 8 exactly.
 TEST(OpenBoundary, TooLargeDischargeIsLimitedToCritical) {
   const EndCondition c = condition(imposing_discharge(8.0), EndSide::Left, kInterior);
   EXPECT_TRUE(c.critical_limited);

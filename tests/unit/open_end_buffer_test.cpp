@@ -64,11 +64,12 @@ Bathymetry bump_at(EndSide side) {
   return Bathymetry(bed);
 }
 
-// open_end_buffer.hpp (Vacondio et al. 2012): new buffer particles of volume V are spawned one spacing s = V / A_B
-// apart, A_B the wetted area at the boundary depth, starting one spacing beyond the outermost fluid particle, and
+// open_end_buffer.hpp (Vacondio et al. 2012): new inflow buffer particles are spawned one spacing s apart, each of
+// volume V = A_B s, A_B the wetted area at the boundary depth, starting one spacing beyond the outermost fluid
+// particle, and
 // each carries the boundary state: depth d_B, velocity u_B, area A_B, smoothing length ratio V / A_B, Omega = 1,
 // the bed Z(x) at its own position. Checked at both ends for boundary depths 0.25, 0.5 and 0.8 m in a unit-width
-// channel and 0.4 m in a 2 m rectangular one (A_B = 0.8 m^2), with V = 0.025 and ratio 1.3. Measured: spacings
+// channel and 0.4 m in a 2 m rectangular one (A_B = 0.8 m^2), with s = 0.05 m and ratio 1.3. Measured: spacings
 // equal s to 8e-17 m; the other fields exact.
 TEST(OpenEndBuffer, SpawnsAtSpacingVolumeOverArea) {
   const RectangularSection two_metres(2.0, true);
@@ -76,17 +77,17 @@ TEST(OpenEndBuffer, SpawnsAtSpacingVolumeOverArea) {
     double depth;
     const CrossSection* section;
   };
-  const double volume = 0.025, ratio = 1.3, velocity = 0.37;
+  const double spacing = 0.05, ratio = 1.3, velocity = 0.37;
   for (EndSide side : {EndSide::Left, EndSide::Right}) {
     const Bathymetry bed = bump_at(side);
     for (const Case& k :
          {Case{0.25, &kUnitWidth}, Case{0.5, &kUnitWidth}, Case{0.8, &kUnitWidth}, Case{0.4, &two_metres}}) {
       const ParticleSet fluid = channel_fluid();
-      OpenEndBuffer buffer(side, end_of(side), volume, ratio);
-      buffer.update(boundary(k.depth, velocity), fluid, *k.section, bed);
+      OpenEndBuffer buffer(side, end_of(side), spacing, ratio);
+      buffer.update(boundary(k.depth, -outward(side, end_of(side) + 1.0) * velocity), fluid, *k.section, bed);
       const ParticleSet& b = buffer.particles();
       const double area = k.section->area_m2(k.depth, end_of(side));
-      const double spacing = volume / area;
+      const double volume = area * spacing;
       ASSERT_GE(b.size(), 2u);
       // Ascending positions: the innermost is last at x = 0, first at x = length.
       const Eigen::Index inner = side == EndSide::Left ? b.position_m.size() - 1 : 0;
@@ -96,9 +97,9 @@ TEST(OpenEndBuffer, SpawnsAtSpacingVolumeOverArea) {
           EXPECT_NEAR(b.position_m[i] - b.position_m[i - 1], spacing, 1e-15) << "depth " << k.depth;
         }
         EXPECT_GT(outward(side, b.position_m[i]), 0.0);  // all beyond the end
-        EXPECT_EQ(b.volume[i], volume);
+        EXPECT_DOUBLE_EQ(b.volume[i], volume);
         EXPECT_EQ(b.depth_m[i], k.depth);
-        EXPECT_EQ(b.velocity_m_per_s[i], velocity);
+        EXPECT_EQ(std::abs(b.velocity_m_per_s[i]), velocity);
         EXPECT_DOUBLE_EQ(b.wetted_area[i], area);
         EXPECT_DOUBLE_EQ(b.smoothing_length_m[i], ratio * volume / area);
         EXPECT_EQ(b.grad_h_omega[i], 1.0);
@@ -124,7 +125,7 @@ TEST(OpenEndBuffer, LayerCoversTwoSmoothingLengths) {
   for (EndSide side : {EndSide::Left, EndSide::Right}) {
     for (const Case& k : {Case{1.0, 0.5}, Case{2.4, 0.5}, Case{1.0, 0.1}}) {
       const ParticleSet fluid = lattice(0.025, 0.05, 20, 0.5, 0.0, k.fluid_ratio);
-      OpenEndBuffer buffer(side, end_of(side), 0.025, 1.0);
+      OpenEndBuffer buffer(side, end_of(side), 0.025 / k.boundary_depth, 1.0);
       buffer.update(boundary(k.boundary_depth, 0.0), fluid, kUnitWidth, bump_at(side));
       const ParticleSet& b = buffer.particles();
       const double spacing = 0.025 / k.boundary_depth;
@@ -137,7 +138,7 @@ TEST(OpenEndBuffer, LayerCoversTwoSmoothingLengths) {
     }
     // The full kernel at the end particle (l = dx = 0.05 m everywhere).
     const ParticleSet fluid = channel_fluid();
-    OpenEndBuffer buffer(side, end_of(side), 0.025, 1.0);
+    OpenEndBuffer buffer(side, end_of(side), 0.05, 1.0);
     buffer.update(boundary(0.5, 0.0), fluid, kUnitWidth, bump_at(side));
     const double x = outermost_fluid(fluid, side), l = 0.05;
     double shepard = 0.0;
@@ -157,8 +158,8 @@ TEST(OpenEndBuffer, LayerCoversTwoSmoothingLengths) {
 TEST(OpenEndBuffer, ExchangeBooksEveryCrossingVolume) {
   for (EndSide side : {EndSide::Left, EndSide::Right}) {
     const double n = outward_normal(side);
-    ParticleSet fluid = channel_fluid(-0.5 * n);  // flowing in
-    OpenEndBuffer buffer(side, end_of(side), 0.025, 1.0);
+    ParticleSet fluid = channel_fluid(-0.5 * n);          // flowing in
+    OpenEndBuffer buffer(side, end_of(side), 0.05, 1.0);  // V = 0.5 m * 0.05 m = 0.025 m^2
     buffer.update(boundary(0.5, -0.5 * n), fluid, kUnitWidth, bump_at(side));
     // The fluid particle nearest the end steps outside with a distinct volume.
     const Eigen::Index leaver = side == EndSide::Left ? 0 : fluid.position_m.size() - 1;
@@ -209,7 +210,7 @@ TEST(OpenEndBuffer, UniformDriftKeepsOneLattice) {
     for (double inwards : {1.0, -1.0}) {
       const double u = -outward_normal(side) * inwards * 0.5;
       ParticleSet fluid = channel_fluid(u);
-      OpenEndBuffer buffer(side, end_of(side), 0.025, 1.0);
+      OpenEndBuffer buffer(side, end_of(side), spacing, 1.0);
       const Bathymetry bed = bump_at(side);
       buffer.update(boundary(0.5, u), fluid, kUnitWidth, bed);
       EndCrossings crossings;
@@ -358,7 +359,7 @@ TEST(OpenChannel, InflowDeliversARaisedDischarge) {
 
 // DESIGN.md section 3 (public codes report clumping at inlets): after 20 s the gaps between consecutive fluid
 // particles within 2 m of the inlet equal V/A. Measured max relative deviation 3.3e-13 at 20 s (tolerance 1e-9; a
-// gap or clump would be of order 1; the brief's bound was 20 %), and the same at every step of the run.
+// gap or clump would be of order 1, far above the 20 % the issue allows), and the same at every step of the run.
 TEST(OpenChannel, NoGapsOrClumpsAtTheInlet) {
   Simulation sim(open_channel());
   double worst = 0.0;

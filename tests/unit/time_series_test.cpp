@@ -199,13 +199,17 @@ TEST_F(TimeSeriesFile, RejectsInfinity) {
 
 TEST_F(TimeSeriesFile, RejectsNonNumber) {
   const auto path = write("time,discharge\n0,1\n1,2\n2,3\n3,abc\n");
-  EXPECT_EQ(error_of(path), at(path, 5, "'abc' in column 'discharge' is not a number"));
+  EXPECT_EQ(error_of(path),
+            at(path, 5, "'abc' in column 'discharge' is not a number; allowed: a decimal number such as 4.42 or 1e-3"));
 }
 
 TEST_F(TimeSeriesFile, RejectsTrailingCharactersAndOtherNumberFormats) {
   for (const std::string field : {"1.5x", "1 5", "0x10", "+2", "1e", "."}) {
     const auto path = write("time,discharge\n0," + field + "\n");
-    EXPECT_EQ(error_of(path), at(path, 2, "'" + field + "' in column 'discharge' is not a number"));
+    EXPECT_EQ(
+        error_of(path),
+        at(path, 2,
+           "'" + field + "' in column 'discharge' is not a number; allowed: a decimal number such as 4.42 or 1e-3"));
   }
 }
 
@@ -223,9 +227,12 @@ TEST_F(TimeSeriesFile, RejectsNumberOutsideTheRangeOfADouble) {
 
 TEST_F(TimeSeriesFile, RejectsRaggedRow) {
   const auto path = write("time,discharge\n0,1\n1,2\n2,3\n3\n");
-  EXPECT_EQ(error_of(path), at(path, 5, "line has 1 fields, the header has 2"));
+  EXPECT_EQ(error_of(path),
+            at(path, 5, "line has 1 fields, the header has 2; allowed: one value per header column, comma-separated"));
   const auto trailing_comma = write("time,discharge\n0,1,\n", "trailing.csv");
-  EXPECT_EQ(error_of(trailing_comma), at(trailing_comma, 2, "line has 3 fields, the header has 2"));
+  EXPECT_EQ(error_of(trailing_comma),
+            at(trailing_comma, 2,
+               "line has 3 fields, the header has 2; allowed: one value per header column, comma-separated"));
 }
 
 TEST_F(TimeSeriesFile, RejectsEmptyFile) {
