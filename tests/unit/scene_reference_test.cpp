@@ -72,5 +72,41 @@ TEST(SceneReference, NoneForADropOrWithFriction) {
   EXPECT_FALSE(reference_for(s).solution);
 }
 
+// Every initial state with every pair of ends: reference_for never throws, flowing starts get a reference only
+// between two open ends (a steady solution), and a moving Riemann problem only as the frictionless stationary jump.
+TEST(SceneReference, EveryInitialStateAndEndPairIsCoveredOrHasNone) {
+  for (InitialStateType type : {InitialStateType::DamBreak, InitialStateType::LakeAtRest,
+                                InitialStateType::FlatSurfaceFlow, InitialStateType::UniformDepthFlow}) {
+    for (BoundaryType left : {BoundaryType::Wall, BoundaryType::FreeOutfall, BoundaryType::Open}) {
+      for (BoundaryType right : {BoundaryType::Wall, BoundaryType::FreeOutfall, BoundaryType::Open}) {
+        Scene s = wet_dam_break();
+        s.initial.type = type;
+        s.initial.surface_elevation_m = 2.0;
+        s.initial.depth_m = 1.0;
+        s.initial.discharge_m3_per_s = 1.0;
+        s.channel.left = left;
+        s.channel.right = right;
+        SCOPED_TRACE(::testing::Message()
+                     << static_cast<int>(type) << " " << static_cast<int>(left) << " " << static_cast<int>(right));
+        SceneReference ref;
+        EXPECT_NO_THROW(ref = reference_for(s));
+        const bool flowing = type == InitialStateType::FlatSurfaceFlow || type == InitialStateType::UniformDepthFlow;
+        if (flowing && !(left == BoundaryType::Open && right == BoundaryType::Open)) {
+          EXPECT_FALSE(ref.solution);
+        }
+        if (type == InitialStateType::LakeAtRest) {
+          EXPECT_TRUE(ref.solution);
+        }
+      }
+    }
+  }
+  Scene moving_over_step = wet_dam_break();
+  moving_over_step.bed.shape = BedShape::Step;
+  moving_over_step.bed.step_position_m = 100.0;
+  moving_over_step.bed.step_height_m = 0.5;
+  moving_over_step.initial.upstream_velocity_m_per_s = 1.0;
+  EXPECT_FALSE(reference_for(moving_over_step).solution);  // the step solution is for water at rest
+}
+
 }  // namespace
 }  // namespace swesph

@@ -2,7 +2,6 @@
 // hit exactly, Manning friction slows a current without reversing it (and integrates du/dt = -k u^2 exactly where the
 // flow is uniform), and a run that blows up throws an InstabilityError that says when and where.
 #include "core/simulation.hpp"
-#include "support/scenes.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,6 +9,8 @@
 #include <regex>
 #include <string>
 #include <vector>
+
+#include "support/scenes.hpp"
 
 namespace swesph {
 namespace {
@@ -161,6 +162,54 @@ TEST(Simulation, UnstableRunThrowsDiagnosis) {
   }
   EXPECT_TRUE(std::regex_search(message, std::regex(R"(t = [-+0-9.eE]+ s)"))) << "message: " << message;
   EXPECT_TRUE(std::regex_search(message, std::regex(R"(particle [0-9]+)"))) << "message: " << message;
+}
+
+}  // namespace
+}  // namespace swesph
+
+namespace swesph {
+namespace {
+
+// A channel that drains completely through an open end stops with a diagnosis, not a crash: 5 m of water 0.1 m
+// deep running out at 5 m/s (supercritical, so the open end imposes nothing) against a wall upstream.
+TEST(OpenEnd, DrainingChannelStopsWithADiagnosis) {
+  Scene s = testing::base_scene("draining", 5.0, 100, 20.0);
+  s.initial.type = InitialStateType::UniformDepthFlow;
+  s.initial.depth_m = 0.1;
+  s.initial.discharge_m3_per_s = 0.5;
+  s.particles.spacing = ParticleSpacing::Uniform;
+  s.channel.right = BoundaryType::Open;
+  s.viscosity = ViscositySpec{1.0, 0.0};
+  Simulation sim(s);
+  try {
+    sim.advance_to(20.0);
+    // Some water may stay against the wall; then the ledger must still close.
+    EXPECT_LT(std::abs(sim.ledger().relative_imbalance()), 1e-12);
+  } catch (const InstabilityError& error) {
+    EXPECT_NE(std::string(error.what()).find("every particle has left the channel"), std::string::npos) << error.what();
+  }
+  EXPECT_GT(sim.ledger().right.outflow_volume, 0.4);  // nearly all of the 0.5 m^2 left
+}
+
+// Particles entering from a buffer take their own smoothing length as the reference of the smoothing-length cap
+// (a zero reference would cap l at zero): after an inflow has run, no fluid particle has a zero reference.
+TEST(OpenEnd, EnteringParticlesGetAReferenceLength) {
+  Scene s = testing::base_scene("inflow", 5.0, 100, 2.0);
+  s.initial.type = InitialStateType::UniformDepthFlow;
+  s.initial.depth_m = 0.5;
+  s.initial.discharge_m3_per_s = 0.25;
+  s.particles.spacing = ParticleSpacing::Uniform;
+  s.channel.left = s.channel.right = BoundaryType::Open;
+  s.channel.left_end.flow = ImposedFlow::Discharge;
+  s.channel.left_end.flow_value = TimeSeries::constant(0.25);
+  s.channel.right_end.depth_m = TimeSeries::constant(0.5);
+  s.viscosity = ViscositySpec{1.0, 0.0};
+  Simulation sim(s);
+  sim.advance_to(2.0);
+  EXPECT_GT(sim.ledger().left.particles_in, 0);
+  const Eigen::ArrayXd& reference = sim.particles().column("reference_length_m");
+  EXPECT_GT(reference.minCoeff(), 0.0);
+  EXPECT_GT(sim.particles().smoothing_length_m.minCoeff(), 0.0);
 }
 
 }  // namespace
