@@ -201,9 +201,11 @@ void ProfileWriter::define_global_attributes(const Metadata& metadata) {
   file_.put_attribute(global_attributes, "references",
                       "SPH shallow water: Vacondio et al., J. Hydraul. Eng. 138(6), 2012; "
                       "CF conventions 1.8: https://cfconventions.org");
-  file_.put_attribute(global_attributes, "comment",
-                      "Particle quantities interpolated onto fixed chainage nodes with the run's SPH kernel: depth by "
-                      "summation, velocity Shepard-normalised; dry nodes have depth 0 and other fields _FillValue");
+  file_.put_attribute(
+      global_attributes, "comment",
+      "Particle quantities interpolated onto fixed chainage nodes with the run's SPH kernel: depth by "
+      "summation, velocity and discharge (the particles' volume flux) Shepard-normalised; dry nodes have depth 0 "
+      "and other fields _FillValue");
   file_.put_attribute(global_attributes, "scene_name", ascii_only(scene));
 }
 
