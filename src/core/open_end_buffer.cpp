@@ -130,12 +130,14 @@ void OpenEndBuffer::update(const EndCondition& condition, const ParticleSet& flu
   }
 }
 
-EndState interior_state(const ParticleSet& fluid, EndSide side, double end_position_m, const Kernel& kernel) {
+EndState interior_state(const ParticleSet& fluid, EndSide side, double end_position_m, const Kernel& kernel,
+                        double supports_inside) {
   const std::size_t n = fluid.size();
   if (n == 0) return {};
   const auto at = [&](std::size_t k) { return static_cast<Eigen::Index>(side == EndSide::Left ? k : n - 1 - k); };
   const double inward = -outward_normal(side);
-  const double probe = end_position_m + inward * Kernel::support_factor * fluid.smoothing_length_m[at(0)];
+  const double probe =
+      end_position_m + inward * supports_inside * Kernel::support_factor * fluid.smoothing_length_m[at(0)];
   double weight_sum = 0.0, depth_sum = 0.0, velocity_sum = 0.0;
   for (std::size_t k = 0; k < n; ++k) {
     const Eigen::Index i = at(k);

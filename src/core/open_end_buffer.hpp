@@ -53,9 +53,10 @@ class OpenEndBuffer {
   ParticleSet buffer_;  // ascending position
 };
 
-// The flow just inside an end: Shepard average of the particles' depth and velocity at one kernel support
-// (2 l of the end particle) inside it, each particle weighted by its footprint V/A and its own kernel. Depth 0
-// (dry) when no particle reaches that point.
-EndState interior_state(const ParticleSet& fluid, EndSide side, double end_position_m, const Kernel& kernel);
+// The flow just inside an end: Shepard average of the particles' depth and velocity `supports_inside` kernel
+// supports (of 2 l of the end particle) inside it, each particle weighted by its footprint V/A and its own kernel.
+// Depth 0 (dry) when no particle reaches that point.
+EndState interior_state(const ParticleSet& fluid, EndSide side, double end_position_m, const Kernel& kernel,
+                        double supports_inside = 1.0);
 
 }  // namespace swesph

@@ -9,6 +9,13 @@
 #include "physics/momentum_equation.hpp"
 
 namespace swesph {
+namespace {
+
+// Where an open end looks for the stream that a tailwater must hold back (kernel supports inside the end): past a
+// jump standing at the end, which spans about two supports.
+constexpr double kStreamProbeSupports = 4.0;
+
+}  // namespace
 
 Simulation::Simulation(Scene scene)
     : scene_(std::move(scene)),
@@ -86,7 +93,8 @@ EndCondition Simulation::end_condition(EndSide side, const EndState& inside) con
   const OpenEndSpec& spec = side == EndSide::Left ? scene_.channel.left_end : scene_.channel.right_end;
   const double incoming = side == EndSide::Left ? left_incoming_invariant_ : right_incoming_invariant_;
   const double end_x = side == EndSide::Left ? 0.0 : scene_.channel.length_m;
-  return open_end_condition(spec, side, inside, incoming, time_s_, section_->top_width_m(0.0, end_x),
+  const EndState stream = interior_state(particles_, side, end_x, kernel_, kStreamProbeSupports);
+  return open_end_condition(spec, side, inside, stream, incoming, time_s_, section_->top_width_m(0.0, end_x),
                             scene_.gravity_m_per_s2, scene_.numerics.dry_depth_m);
 }
 

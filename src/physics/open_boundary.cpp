@@ -65,7 +65,7 @@ double riemann_invariant(const EndState& state, double direction, double g) {
   return state.velocity_m_per_s + 2.0 * direction * std::sqrt(g * state.depth_m);
 }
 
-EndCondition open_end_condition(const OpenEndSpec& spec, EndSide side, const EndState& interior,
+EndCondition open_end_condition(const OpenEndSpec& spec, EndSide side, const EndState& interior, const EndState& stream,
                                 double incoming_invariant, double time_s, double width_m, double g,
                                 double minimum_depth_m) {
   const double n = outward_normal(side);
@@ -101,13 +101,24 @@ EndCondition open_end_condition(const OpenEndSpec& spec, EndSide side, const End
   // drowns it: if the tailwater's momentum function at the interior discharge q_I, q_I^2/(g d_B) + d_B^2/2,
   // exceeds the stream's, a jump forms at the end and runs into the channel. The end then holds the tailwater
   // depth with the stream's discharge (mass across the jump), u_B = q_I / d_B.
-  if (interior.velocity_m_per_s * n > interior_celerity) {
-    const double q = interior.velocity_m_per_s * interior.depth_m;
+  const auto drowns = [&](const EndState& s) {  // does the imposed tailwater out-push this supercritical stream?
+    const double q = s.velocity_m_per_s * s.depth_m;
     const auto momentum = [&](double d) { return q * q / (g * d) + 0.5 * d * d; };
-    if (gives_depth && depth > interior.depth_m && momentum(depth) > momentum(interior.depth_m))
+    return gives_depth && depth > s.depth_m && momentum(depth) > momentum(s.depth_m);
+  };
+  const auto supercritical_outflow = [&](const EndState& s) {
+    return s.depth_m > 0.0 && s.velocity_m_per_s * n > std::sqrt(g * s.depth_m);
+  };
+  if (supercritical_outflow(interior)) {
+    if (drowns(interior)) {
+      const double q = interior.velocity_m_per_s * interior.depth_m;
       return {{depth, q / depth}, EndRegime::SubcriticalOutflow};
+    }
     return {interior, EndRegime::SupercriticalOutflow};
   }
+  // A jump standing at the end itself (the near probe in it, the stream farther in supercritical) that the
+  // tailwater cannot hold is swept out: the end passes the stream on.
+  if (gives_depth && supercritical_outflow(stream) && !drowns(stream)) return {stream, EndRegime::SupercriticalOutflow};
   // Supercritical inflow from the interior's side with one quantity given: impose it, the other from inside.
   if (-interior.velocity_m_per_s * n > interior_celerity) {
     EndState s = interior;

@@ -10,6 +10,7 @@
 //   supercritical outflow (interior u_I n > c_I): nothing imposed, the interior state, unless an imposed depth
 //                           drowns it (its momentum function q_I^2/(g d_B) + d_B^2/2 at the stream's discharge
 //                           exceeds the stream's): then a jump runs in, and the end holds d_B with u_B = q_I/d_B;
+//                           the same test on the stream farther in sweeps out a jump stuck at the end itself;
 //   subcritical           : the imposed flow (discharge or velocity) if the case gives one, else the imposed
 //                           depth; the other quantity from R_out. An end that imposes nothing is non-reflecting:
 //                           the incoming invariant R_in = u - 2 n c keeps its initial value.
@@ -42,10 +43,12 @@ struct EndCondition {
   bool critical_limited = false;  // the subcritical solution was limited to critical flow
 };
 
-// The boundary state at `time_s`. `interior` is the flow just inside the end; `incoming_invariant` is R_in at
-// t = 0 (used by ends that impose nothing); `width_m` turns a discharge into a discharge per unit width;
-// `minimum_depth_m` floors the depth an imposed velocity can leave.
-EndCondition open_end_condition(const OpenEndSpec& spec, EndSide side, const EndState& interior,
+// The boundary state at `time_s`. `interior` is the flow just inside the end; `stream` the flow farther in (four
+// kernel supports), which decides whether a tailwater holds or is swept out when a jump stands at the end itself
+// (the near probe then sits in the jump); `incoming_invariant` is R_in at t = 0 (used by ends that impose
+// nothing); `width_m` turns a discharge into a discharge per unit width; `minimum_depth_m` floors the depth an
+// imposed velocity can leave.
+EndCondition open_end_condition(const OpenEndSpec& spec, EndSide side, const EndState& interior, const EndState& stream,
                                 double incoming_invariant, double time_s, double width_m, double gravity_m_per_s2,
                                 double minimum_depth_m);
 

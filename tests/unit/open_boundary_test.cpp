@@ -40,7 +40,7 @@ OpenEndSpec imposing_depth(double d) {
 
 EndCondition condition(const OpenEndSpec& spec, EndSide side, const EndState& interior, double incoming = 0.0,
                        double time_s = 0.0, double width_m = kUnitWidth) {
-  return open_end_condition(spec, side, interior, incoming, time_s, width_m, g, kMinimumDepth);
+  return open_end_condition(spec, side, interior, interior, incoming, time_s, width_m, g, kMinimumDepth);
 }
 
 // A subcritical interior: 0.5 m deep at 0.5 m/s (Froude 0.23).
@@ -145,6 +145,23 @@ TEST(OpenBoundary, SupercriticalOutflowImposesNothing) {
   EXPECT_EQ(left.state.depth_m, 0.1);
   EXPECT_EQ(left.state.velocity_m_per_s, -3.0);
   EXPECT_EQ(left.regime, EndRegime::SupercriticalOutflow);
+}
+
+// A jump standing at the end itself: the near probe sits in it (0.3 m at 1 m/s, subcritical) while the stream four
+// supports in is supercritical (0.1 m at 3 m/s, momentum function q^2/(g d) + d^2/2 = 0.0967 m2). A 0.15 m tailwater
+// (0.0724 m2) cannot hold it: the end passes the stream on, imposing nothing; a 0.5 m one (0.1433 m2) holds its
+// depth (open_boundary.hpp).
+TEST(OpenBoundary, JumpStuckAtTheEndIsSweptOutUnlessTheTailwaterHoldsIt) {
+  const EndState in_the_jump{0.3, 1.0}, stream{0.1, 3.0};
+  const EndCondition swept = open_end_condition(imposing_depth(0.15), EndSide::Right, in_the_jump, stream, 0.0, 0.0,
+                                                kUnitWidth, g, kMinimumDepth);
+  EXPECT_EQ(swept.regime, EndRegime::SupercriticalOutflow);
+  EXPECT_EQ(swept.state.depth_m, stream.depth_m);
+  EXPECT_EQ(swept.state.velocity_m_per_s, stream.velocity_m_per_s);
+  const EndCondition held = open_end_condition(imposing_depth(0.5), EndSide::Right, in_the_jump, stream, 0.0, 0.0,
+                                               kUnitWidth, g, kMinimumDepth);
+  EXPECT_EQ(held.regime, EndRegime::SubcriticalOutflow);
+  EXPECT_EQ(held.state.depth_m, 0.5);
 }
 
 // A tailwater whose momentum function at the stream's discharge exceeds the stream's drowns a supercritical
