@@ -7,8 +7,11 @@
 
 #include "physics/bathymetry.hpp"
 #include "reference/frictional_jump.hpp"
+#include "reference/open_channel_relations.hpp"
 #include "reference/ritter_dam_break.hpp"
-#include "reference/steady_open_channel.hpp"
+#include "reference/stationary_jump.hpp"
+#include "reference/steady_bed_flow.hpp"
+#include "reference/steady_step.hpp"
 #include "reference/step_dam_break.hpp"
 #include "reference/still_water.hpp"
 #include "reference/stoker_dam_break.hpp"

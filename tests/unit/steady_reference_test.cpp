@@ -17,7 +17,10 @@
 #include <vector>
 
 #include "reference/frictional_jump.hpp"
-#include "reference/steady_open_channel.hpp"
+#include "reference/open_channel_relations.hpp"
+#include "reference/stationary_jump.hpp"
+#include "reference/steady_bed_flow.hpp"
+#include "reference/steady_step.hpp"
 
 namespace swesph {
 namespace {

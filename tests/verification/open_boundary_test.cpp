@@ -24,7 +24,7 @@
 
 #include "core/simulation.hpp"
 #include "physics/bathymetry.hpp"
-#include "reference/steady_open_channel.hpp"
+#include "reference/steady_bed_flow.hpp"
 #include "support/scenes.hpp"
 
 namespace swesph {

@@ -1,9 +1,9 @@
 // Verification: the shipped steady open-channel cases, run end to end through run_scene() until steady, against
-// the product's steady exact solutions (src/reference/steady_open_channel.hpp, frictional_jump.hpp), held to the
-// issue's bars: the source paper's L2 depth norms at its particle counts (steady step 0.19 at 2000 particles; hump
-// 0.049 in every sub-case and jump 0.178 at 400), the Goutal shock within 0.1 m of x = 11.6656 m, the jump toe
-// within 5 % of the flume length, a uniform discharge (max |Q(x) - q|/q < 1 % away from shocks, read back from the
-// netCDF profile), and the volume ledger (initial + in - out = now) closed to 1e-10.
+// the product's steady exact solutions (src/reference/steady_step.hpp, steady_bed_flow.hpp, stationary_jump.hpp,
+// frictional_jump.hpp), held to the issue's bars: the source paper's L2 depth norms at its particle counts (steady step
+// 0.19 at 2000 particles; hump 0.049 in every sub-case and jump 0.178 at 400), the Goutal shock within 0.1 m of x
+// = 11.6656 m, the jump toe within 5 % of the flume length, a uniform discharge (max |Q(x) - q|/q < 1 % away from
+// shocks, read back from the netCDF profile), and the volume ledger (initial + in - out = now) closed to 1e-10.
 //
 // The norm is the paper's, at the particles: L2 = sqrt((1/N) sum_i ((d_i - d_i^exact)/d_i^exact)^2) over the wet
 // particles at the final (steady) record; the grid norm is printed beside it. g = 9.81 m/s^2 (the cases' value).
@@ -129,7 +129,7 @@ class SteadyFlow : public testing::ScratchDirectoryTest {
 };
 
 // Steady step, data/DESIGN.md section 4: piecewise-constant exact solution, 3.4 m at 1.419 m/s upstream and 3.27 m on
-// the 0.1217 m step (mass + energy across it, reference/steady_open_channel.hpp); q = 4.8246 m2/s.
+// the 0.1217 m step (mass + energy across it, reference/steady_step.hpp); q = 4.8246 m2/s.
 TEST_F(SteadyFlow, StepMatchesPiecewiseConstantSolution) {
   check_steady(run("steady_step"), kPaperL2SteadyStep, 4.8246, 0.0, 10.0);
 }
@@ -187,7 +187,7 @@ TEST_F(HydraulicJump, Froude2_3SettlesWhereFrictionPutsIt) { check_jump("hydraul
 TEST_F(HydraulicJump, Froude4_23SettlesWhereFrictionPutsIt) { check_jump("hydraulic_jump_fr4.23", 0.05413786); }
 
 // Frictionless: a supercritical stream against its Belanger conjugate, d2/d1 = (sqrt(1 + 8 Fr1^2) - 1)/2, conserves
-// momentum exactly across the jump, which therefore stays at x = 5 m (reference/steady_open_channel.hpp).
+// momentum exactly across the jump, which therefore stays at x = 5 m (reference/stationary_jump.hpp).
 TEST_F(SteadyFlow, FrictionlessJumpStaysWhereBelangerPutsIt) {
   const RunReport report = run("hydraulic_jump_frictionless");
   ASSERT_FALSE(report.failure) << *report.failure;
