@@ -76,11 +76,10 @@ TEST(LakeAtRest, BedGradientFormIsNotBalancedOverStep) {
   EXPECT_GT(worst, 1e-3) << "bed_gradient max |a| = " << worst << " m/s^2";
 }
 
-// momentum_equation.hpp documents the difference form as "exactly well-balanced". Its surface-difference formula is,
-// for a flat computed surface; but Simulation::compute_rates() uses the bed-coupled (surface-datum) summation only for
-// the surface_datum form, so with `difference` the depth is a plain summation, smoothed across the step (measured
-// max |d + z - 4| = 0.18 m), and still water over the step is not at rest (measured max |a| = 18.9 m/s^2).
-// This test states the documented claim and currently FAILS: see the report (src bug, not fixed here).
+// momentum_equation.hpp documents the difference form as "exactly well-balanced": its surface-difference formula
+// vanishes for a flat computed surface, and Simulation::compute_rates() gives it the bed-coupled (surface-datum)
+// summation, which computes the still-water surface flat over the step. (With a plain summation the surface was
+// smoothed across the step, max |d + z - 4| = 0.18 m, and max |a| = 18.9 m/s^2.)
 TEST(LakeAtRest, DifferenceFormIsBalancedOverStep) {
   const Simulation sim(lake_over_step(SurfaceGradient::Difference));
   EXPECT_LT(max_surface_error(sim, 4.0), 1e-12);
