@@ -1,15 +1,25 @@
 #include "core/particle_set.hpp"
 
+#include <array>
 #include <numeric>
 #include <stdexcept>
 
 namespace swesph {
 
+namespace {
+
+// The core columns, listed once for every operation that must touch them all.
+constexpr std::array<Eigen::ArrayXd ParticleSet::*, 10> kCoreColumns{
+    &ParticleSet::position_m,           &ParticleSet::velocity_m_per_s, &ParticleSet::volume,
+    &ParticleSet::wetted_area,          &ParticleSet::depth_m,          &ParticleSet::smoothing_length_m,
+    &ParticleSet::smoothing_constant,   &ParticleSet::grad_h_omega,     &ParticleSet::bed_elevation_m,
+    &ParticleSet::acceleration_m_per_s2};
+
+}  // namespace
+
 template <class F>
 void ParticleSet::for_each_column(F&& f) {
-  for (Eigen::ArrayXd* c : {&position_m, &velocity_m_per_s, &volume, &wetted_area, &depth_m, &smoothing_length_m,
-                            &smoothing_constant, &grad_h_omega, &bed_elevation_m, &acceleration_m_per_s2})
-    f(*c);
+  for (const auto column : kCoreColumns) f(this->*column);
   for (auto& [name, c] : extra_) f(c);
 }
 
@@ -38,14 +48,7 @@ void ParticleSet::append_from(const ParticleSet& other, std::size_t index) {
   const auto from = static_cast<Eigen::Index>(index);
   const auto to = static_cast<Eigen::Index>(size());
   resize(size() + 1);
-  const Eigen::ArrayXd* source[] = {&other.position_m,           &other.velocity_m_per_s, &other.volume,
-                                    &other.wetted_area,          &other.depth_m,          &other.smoothing_length_m,
-                                    &other.smoothing_constant,   &other.grad_h_omega,     &other.bed_elevation_m,
-                                    &other.acceleration_m_per_s2};
-  Eigen::ArrayXd* target[] = {
-      &position_m,         &velocity_m_per_s,   &volume,       &wetted_area,     &depth_m,
-      &smoothing_length_m, &smoothing_constant, &grad_h_omega, &bed_elevation_m, &acceleration_m_per_s2};
-  for (std::size_t c = 0; c < std::size(target); ++c) (*target[c])[to] = (*source[c])[from];
+  for (const auto column : kCoreColumns) (this->*column)[to] = (other.*column)[from];
   for (auto& [name, column] : extra_) {
     const auto found = other.extra_.find(name);
     if (found != other.extra_.end()) column[to] = found->second[from];

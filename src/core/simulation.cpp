@@ -36,9 +36,9 @@ Simulation::Simulation(Scene scene)
   const auto open_buffer = [&](BoundaryType type, EndSide side, std::optional<OpenEndBuffer>& buffer,
                                double& incoming) {
     if (type != BoundaryType::Open) return;
-    const double end_x = side == EndSide::Left ? 0.0 : scene_.channel.length_m;
-    const EndState inside = interior_state(particles_, side, end_x, kernel_);
-    incoming = riemann_invariant(inside, -outward_normal(side), scene_.gravity_m_per_s2);
+    const double end_x = end_position_m(side);
+    incoming = riemann_invariant(interior_state(particles_, side, end_x, kernel_), -outward_normal(side),
+                                 scene_.gravity_m_per_s2);
     // New particles at the initial spacing of the end particle, filled to the boundary depth of their moment: an
     // inflow much shallower than the initial water (a jet into a tailwater pool) is resolved as finely as the start.
     const Eigen::Index end = side == EndSide::Left ? 0 : particles_.position_m.size() - 1;
@@ -84,15 +84,17 @@ void Simulation::update_open_ends() {
   for (auto* b : {&left_buffer_, &right_buffer_}) {
     if (!*b) continue;
     OpenEndBuffer& buffer = **b;
-    const EndState inside = interior_state(particles_, buffer.side(), buffer.end_position_m(), kernel_);
-    buffer.update(end_condition(buffer.side(), inside), particles_, *section_, bathymetry_);
+    buffer.update(end_condition(buffer.side()), particles_, *section_, bathymetry_);
   }
 }
 
-EndCondition Simulation::end_condition(EndSide side, const EndState& inside) const {
+double Simulation::end_position_m(EndSide side) const { return side == EndSide::Left ? 0.0 : scene_.channel.length_m; }
+
+EndCondition Simulation::end_condition(EndSide side) const {
   const OpenEndSpec& spec = side == EndSide::Left ? scene_.channel.left_end : scene_.channel.right_end;
   const double incoming = side == EndSide::Left ? left_incoming_invariant_ : right_incoming_invariant_;
-  const double end_x = side == EndSide::Left ? 0.0 : scene_.channel.length_m;
+  const double end_x = end_position_m(side);
+  const EndState inside = interior_state(particles_, side, end_x, kernel_);
   const EndState stream = interior_state(particles_, side, end_x, kernel_, kStreamProbeSupports);
   return open_end_condition(spec, side, inside, stream, incoming, time_s_, section_->top_width_m(0.0, end_x),
                             scene_.gravity_m_per_s2, scene_.numerics.dry_depth_m);

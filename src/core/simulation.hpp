@@ -48,7 +48,7 @@ struct RunStats {
   long long summation_passes = 0;
   long long capped_particles = 0;        // particle-steps with the smoothing length at its cap
   long long unconverged_summations = 0;  // depth solves that stopped at an iteration cap
-  long long particles_removed = 0;  // through free outfalls (open ends book theirs in the VolumeLedger)
+  long long particles_removed = 0;       // through free outfalls (open ends book theirs in the VolumeLedger)
   double min_dt_s = 0.0, max_dt_s = 0.0;
 };
 
@@ -81,7 +81,8 @@ class Simulation {
   void step(double dt);
   void remove_outflow();
   void update_open_ends();
-  EndCondition end_condition(EndSide side, const EndState& inside) const;
+  double end_position_m(EndSide side) const;       // x = 0 or x = length
+  EndCondition end_condition(EndSide side) const;  // what the open end imposes now
   void check_state() const;
   double total_volume() const;
 

@@ -53,13 +53,16 @@ NeighbourCloud build_neighbour_cloud(const ParticleSet& p, const WallSet& walls)
     c.velocity_sign.push_back(sign);
     c.volume.push_back(p.volume[static_cast<Eigen::Index>(s)]);
   };
-  // Buffer entries: every field from the buffer particle (the boundary state).
-  std::vector<std::pair<std::size_t, Eigen::Index>> buffer_entries;  // cloud index, buffer index
-  std::vector<const ParticleSet*> entry_buffers;
+  // Buffer particles stand in one block per open end; their fields (the boundary state) are copied once the cloud
+  // is complete.
+  struct BufferBlock {
+    std::size_t first = 0;
+    const ParticleSet* particles = nullptr;
+  };
+  std::vector<BufferBlock> buffer_blocks;
   const auto add_buffer = [&](const ParticleSet& b) {
+    buffer_blocks.push_back({c.size(), &b});
     for (Eigen::Index k = 0; k < b.position_m.size(); ++k) {
-      buffer_entries.emplace_back(c.size(), k);
-      entry_buffers.push_back(&b);
       c.source.push_back(NeighbourCloud::kBufferEntry);
       c.position_m.push_back(b.position_m[k]);
       c.velocity_sign.push_back(1.0);
@@ -87,20 +90,20 @@ NeighbourCloud build_neighbour_cloud(const ParticleSet& p, const WallSet& walls)
     const double shift = x(right.back()) - x(right.front()) + length_of(right.back());
     for (std::size_t s : right) add(s, x(s) + shift, 1.0);
   }
-  if (buffer_entries.empty()) return c;  // the ghosts' fields come with refresh_ghost_fields()
-  for (auto* field :
-       {&c.velocity_m_per_s, &c.wetted_area, &c.depth_m, &c.smoothing_length_m, &c.grad_h_omega, &c.bed_elevation_m})
-    field->assign(c.size(), 0.0);
-  for (std::size_t e = 0; e < buffer_entries.size(); ++e) {
-    const auto [k, i] = buffer_entries[e];
-    const ParticleSet& b = *entry_buffers[e];
-    c.velocity_m_per_s[k] = b.velocity_m_per_s[i];
-    c.wetted_area[k] = b.wetted_area[i];
-    c.depth_m[k] = b.depth_m[i];
-    c.smoothing_length_m[k] = b.smoothing_length_m[i];
-    c.grad_h_omega[k] = b.grad_h_omega[i];
-    c.bed_elevation_m[k] = b.bed_elevation_m[i];
-  }
+  if (buffer_blocks.empty()) return c;  // the ghosts' fields come with refresh_ghost_fields()
+  const auto copy = [&](std::vector<double>& out, const Eigen::ArrayXd ParticleSet::*column) {
+    out.assign(c.size(), 0.0);
+    for (const BufferBlock& block : buffer_blocks) {
+      const Eigen::ArrayXd& values = block.particles->*column;
+      std::copy(values.begin(), values.end(), out.begin() + static_cast<std::ptrdiff_t>(block.first));
+    }
+  };
+  copy(c.velocity_m_per_s, &ParticleSet::velocity_m_per_s);
+  copy(c.wetted_area, &ParticleSet::wetted_area);
+  copy(c.depth_m, &ParticleSet::depth_m);
+  copy(c.smoothing_length_m, &ParticleSet::smoothing_length_m);
+  copy(c.grad_h_omega, &ParticleSet::grad_h_omega);
+  copy(c.bed_elevation_m, &ParticleSet::bed_elevation_m);
   return c;
 }
 
