@@ -17,6 +17,7 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Boost 1.74 REQUIRED)  # header-only: Boost.Odeint
+find_package(PROJ 9 REQUIRED CONFIG)  # centreline CRS: WKT, grid mapping, lon/lat
 
 add_library(swesph_warnings INTERFACE)
 target_compile_options(swesph_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion

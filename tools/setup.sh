@@ -14,7 +14,8 @@ if [[ "$mode" != run && "$mode" != test ]]; then
 fi
 
 packages=(cmake g++ make libeigen3-dev libboost-dev libnetcdf-dev netcdf-bin libtomlplusplus-dev libcli11-dev
-          libfmt-dev libgtest-dev libbenchmark-dev python3 python3-xarray python3-netcdf4 python3-matplotlib)
+          libfmt-dev libgtest-dev libbenchmark-dev libproj-dev proj-data gdal-bin python3 python3-xarray
+          python3-netcdf4 python3-matplotlib)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

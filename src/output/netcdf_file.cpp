@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <netcdf.h>
 
+#include <algorithm>
 #include <functional>
 #include <numeric>
 #include <vector>
@@ -113,6 +114,12 @@ void NetcdfFile::define_compression(VariableId variable, bool shuffle, int defla
         fmt::format("defining shuffle and deflate level {}", deflate_level));
 }
 
+void NetcdfFile::define_quantization(VariableId variable, int significant_digits) {
+  if (significant_digits == 0) return;
+  check(nc_def_var_quantize(ncid_, variable.value, NC_QUANTIZE_GRANULARBR, significant_digits), variable,
+        fmt::format("defining quantisation to {} significant digits", significant_digits));
+}
+
 void NetcdfFile::define_fill_value(VariableId variable, float fill_value) {
   check(nc_put_att_float(ncid_, variable.value, "_FillValue", NC_FLOAT, 1, &fill_value), variable,
         "defining its _FillValue");
@@ -157,6 +164,11 @@ void NetcdfFile::put_attribute(VariableId variable, std::string_view name, std::
         variable, fmt::format("writing attribute '{}'", name));
 }
 
+void NetcdfFile::put_attribute(VariableId variable, std::string_view name, std::span<const long long> values) {
+  check(nc_put_att_longlong(ncid_, variable.value, std::string(name).c_str(), NC_INT64, values.size(), values.data()),
+        variable, fmt::format("writing attribute '{}'", name));
+}
+
 std::size_t NetcdfFile::variable_size(VariableId variable) const {
   int dimension_count = 0;
   check(nc_inq_varndims(ncid_, variable.value, &dimension_count), variable, "querying its dimensions");
@@ -184,22 +196,45 @@ void NetcdfFile::check_slice_size(VariableId variable, std::span<const std::size
   }
 }
 
-void NetcdfFile::put_values(VariableId variable, std::span<const double> values) {
+void NetcdfFile::check_whole_size(VariableId variable, std::size_t value_count) const {
   const std::size_t expected = variable_size(variable);
-  if (values.size() != expected) {
+  if (value_count != expected) {
     throw OutputError(fmt::format("writer bug in file '{}', variable '{}': {} values given, {} expected",
-                                  path_.string(), describe_variable(ncid_, variable), values.size(), expected));
+                                  path_.string(), describe_variable(ncid_, variable), value_count, expected));
   }
+}
+
+void NetcdfFile::put_values(VariableId variable, std::span<const double> values) {
+  check_whole_size(variable, values.size());
   check(nc_put_var_double(ncid_, variable.value, values.data()), variable, "writing its values");
 }
 
 void NetcdfFile::put_values(VariableId variable, std::span<const signed char> values) {
-  const std::size_t expected = variable_size(variable);
-  if (values.size() != expected) {
-    throw OutputError(fmt::format("writer bug in file '{}', variable '{}': {} values given, {} expected",
-                                  path_.string(), describe_variable(ncid_, variable), values.size(), expected));
-  }
+  check_whole_size(variable, values.size());
   check(nc_put_var_schar(ncid_, variable.value, values.data()), variable, "writing its values");
+}
+
+void NetcdfFile::put_values(VariableId variable, std::span<const int> values) {
+  check_whole_size(variable, values.size());
+  check(nc_put_var_int(ncid_, variable.value, values.data()), variable, "writing its values");
+}
+
+void NetcdfFile::put_values(VariableId variable, std::span<const long long> values) {
+  check_whole_size(variable, values.size());
+  check(nc_put_var_longlong(ncid_, variable.value, values.data()), variable, "writing its values");
+}
+
+void NetcdfFile::put_strings(VariableId variable, std::span<const std::string> values, std::size_t string_length) {
+  std::vector<char> text(values.size() * string_length, '\0');
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    if (values[k].size() > string_length) {
+      throw OutputError(fmt::format("writer bug in file '{}', variable '{}': text '{}' is longer than {} characters",
+                                    path_.string(), describe_variable(ncid_, variable), values[k], string_length));
+    }
+    std::copy(values[k].begin(), values[k].end(), text.begin() + static_cast<std::ptrdiff_t>(k * string_length));
+  }
+  check_whole_size(variable, text.size());
+  check(nc_put_var_text(ncid_, variable.value, text.data()), variable, "writing its text");
 }
 
 void NetcdfFile::put_slice(VariableId variable, std::span<const std::size_t> start, std::span<const std::size_t> count,
@@ -213,6 +248,13 @@ void NetcdfFile::put_slice(VariableId variable, std::span<const std::size_t> sta
                            std::span<const signed char> values) {
   check_slice_size(variable, start, count, values.size());
   check(nc_put_vara_schar(ncid_, variable.value, start.data(), count.data(), values.data()), variable,
+        "writing a slice");
+}
+
+void NetcdfFile::put_slice(VariableId variable, std::span<const std::size_t> start, std::span<const std::size_t> count,
+                           std::span<const long long> values) {
+  check_slice_size(variable, start, count, values.size());
+  check(nc_put_vara_longlong(ncid_, variable.value, start.data(), count.data(), values.data()), variable,
         "writing a slice");
 }
 

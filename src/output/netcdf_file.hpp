@@ -60,6 +60,9 @@ class NetcdfFile {
   VariableId define_variable(std::string_view name, int nc_type, std::span<const DimensionId> dimensions);
   void define_chunking(VariableId variable, std::span<const std::size_t> chunk_lengths);
   void define_compression(VariableId variable, bool shuffle, int deflate_level);
+  // Keeps significant_digits decimal digits (netCDF-C's granular BitRound) so that deflate packs the rest;
+  // 0 leaves the values exact. Float and double variables only.
+  void define_quantization(VariableId variable, int significant_digits);
   // Writes the _FillValue attribute; the value's C++ type must match the variable's type.
   void define_fill_value(VariableId variable, float fill_value);
   void define_fill_value(VariableId variable, double fill_value);
@@ -74,17 +77,24 @@ class NetcdfFile {
   void put_attribute(VariableId variable, std::string_view name, std::span<const float> values);
   void put_attribute(VariableId variable, std::string_view name, std::span<const signed char> values);
   void put_attribute(VariableId variable, std::string_view name, std::span<const int> values);
+  void put_attribute(VariableId variable, std::string_view name, std::span<const long long> values);
 
   // --- data mode ---
   // The whole variable; values.size() must equal the product of its dimension lengths.
   void put_values(VariableId variable, std::span<const double> values);
   void put_values(VariableId variable, std::span<const signed char> values);
+  void put_values(VariableId variable, std::span<const int> values);
+  void put_values(VariableId variable, std::span<const long long> values);
+  // A whole text variable of shape (count, string_length): each string padded with NULs, or throws if too long.
+  void put_strings(VariableId variable, std::span<const std::string> values, std::size_t string_length);
   // A hyperslab [start, start + count); values.size() must equal the product of count. Doubles written to a
   // float variable are converted by netCDF, which reports NC_ERANGE for values outside the float range.
   void put_slice(VariableId variable, std::span<const std::size_t> start, std::span<const std::size_t> count,
                  std::span<const double> values);
   void put_slice(VariableId variable, std::span<const std::size_t> start, std::span<const std::size_t> count,
                  std::span<const signed char> values);
+  void put_slice(VariableId variable, std::span<const std::size_t> start, std::span<const std::size_t> count,
+                 std::span<const long long> values);
 
   // Flushes everything written so far to disk, so that a killed process leaves a readable file.
   void sync();
@@ -105,6 +115,7 @@ class NetcdfFile {
   void check_slice_size(VariableId variable, std::span<const std::size_t> start, std::span<const std::size_t> count,
                         std::size_t value_count) const;
   std::size_t variable_size(VariableId variable) const;
+  void check_whole_size(VariableId variable, std::size_t value_count) const;
 
   std::filesystem::path path_;
   int ncid_ = -1;

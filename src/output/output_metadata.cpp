@@ -1,0 +1,64 @@
+// Global attributes and field definitions shared by the profile, station and particle files.
+#include "output/output_metadata.hpp"
+
+#include <fmt/chrono.h>
+#include <fmt/format.h>
+#include <netcdf.h>
+
+#include <chrono>
+#include <ctime>
+
+namespace swesph {
+
+namespace {
+
+std::string utc_timestamp_now() {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  return fmt::format("{:%Y-%m-%dT%H:%M:%SZ}", utc);
+}
+
+}  // namespace
+
+std::string_view swesph_version_text() {
+#ifdef SWESPH_VERSION
+  return "swesph " SWESPH_VERSION;
+#else
+  return "swesph";
+#endif
+}
+
+void write_global_attributes(NetcdfFile& file, const OutputMetadata& metadata, std::string_view title,
+                             std::string_view conventions, std::string_view feature_type) {
+  const std::string scene = metadata.scene_name.empty() ? std::string("unnamed scene") : metadata.scene_name;
+  const std::string case_file = metadata.case_file.empty() ? std::string("embedded default scene") : metadata.case_file;
+  const std::string digest =
+      metadata.case_file_sha256.empty() ? std::string() : fmt::format(" (sha256 {})", metadata.case_file_sha256);
+  const std::string history = metadata.history.empty() ? fmt::format("{} {}: scene '{}' from {}", utc_timestamp_now(),
+                                                                     swesph_version_text(), scene, case_file)
+                                                       : metadata.history;
+  file.put_attribute(global_attributes, "Conventions", conventions);
+  file.put_attribute(global_attributes, "title", ascii_only(title));
+  file.put_attribute(global_attributes, "institution", "swesph users");
+  file.put_attribute(global_attributes, "source",
+                     ascii_only(fmt::format("{}; case file: {}{}", swesph_version_text(), case_file, digest)));
+  file.put_attribute(global_attributes, "history", ascii_only(history));
+  file.put_attribute(global_attributes, "references",
+                     "SPH shallow water: Vacondio et al., J. Hydraul. Eng. 138(6), 2012; "
+                     "CF conventions 1.8: https://cfconventions.org; UGRID 1.0: https://ugrid-conventions.github.io");
+  file.put_attribute(global_attributes, "scene_name", ascii_only(scene));
+  if (!feature_type.empty()) file.put_attribute(global_attributes, "featureType", feature_type);
+}
+
+VariableId define_float_field(NetcdfFile& file, std::string_view name, std::span<const DimensionId> dimensions,
+                              std::span<const std::size_t> chunk_lengths, const WriterSettings& settings) {
+  const VariableId variable = file.define_variable(name, NC_FLOAT, dimensions);
+  if (!chunk_lengths.empty()) file.define_chunking(variable, chunk_lengths);
+  if (settings.deflate_level > 0) file.define_compression(variable, /*shuffle=*/true, settings.deflate_level);
+  file.define_quantization(variable, settings.significant_digits);
+  file.define_fill_value(variable, field_fill_value);
+  return variable;
+}
+
+}  // namespace swesph

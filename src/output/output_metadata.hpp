@@ -1,0 +1,39 @@
+// What every output file of a run shares: the global attributes that identify it (CF 1.8 section 2.6) and the
+// writer settings from the case's [output] table (chunking, compression, quantisation, how often to sync).
+#pragma once
+#include <string>
+#include <string_view>
+
+#include "output/netcdf_file.hpp"
+
+namespace swesph {
+
+struct OutputMetadata {
+  std::string scene_name;
+  std::string case_file;         // path as given; empty for the embedded default scene
+  std::string case_file_sha256;  // hex digest of the case file's bytes; empty for the embedded default
+  std::string history;           // empty: one line with the creation time (UTC) and the swesph version
+  std::string time_units = "seconds since 1970-01-01 00:00:00";  // CF time units: "seconds since <scene start>"
+};
+
+struct WriterSettings {
+  int deflate_level = 2;       // 0 (none) .. 9; data/DESIGN.md section 6 recommends 1-4
+  int significant_digits = 0;  // > 0: quantise floats to this many decimal digits (netCDF-C BitRound); 0: exact
+  int sync_every = 1;          // nc_sync after every this many records (1: each record survives a kill)
+};
+
+// "swesph <version>"
+std::string_view swesph_version_text();
+
+// Writes Conventions, title, source (version, case file and its SHA-256), history, references, scene_name and,
+// if not empty, featureType (CF 1.8 chapter 9: "timeSeries", "trajectory"). Define mode. Text is made ASCII.
+void write_global_attributes(NetcdfFile& file, const OutputMetadata& metadata, std::string_view title,
+                             std::string_view conventions, std::string_view feature_type = {});
+
+// A float variable as the writers define it: chunked (chunk_lengths), shuffled, deflated and quantised per
+// settings, with the _FillValue the profile schema uses (data/channel_profiles.cdl).
+inline constexpr float field_fill_value = -9999.0f;
+VariableId define_float_field(NetcdfFile& file, std::string_view name, std::span<const DimensionId> dimensions,
+                              std::span<const std::size_t> chunk_lengths, const WriterSettings& settings);
+
+}  // namespace swesph
