@@ -2,13 +2,19 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 
 #include "core/simulation.hpp"
 #include "core/steady_state.hpp"
+#include "output/flood_envelope.hpp"
+#include "output/georeference.hpp"
+#include "output/particle_writer.hpp"
 #include "output/profile_interpolation.hpp"
 #include "output/profile_writer.hpp"
+#include "output/station_writer.hpp"
 #include "reference/scene_reference.hpp"
 
 namespace swesph {
@@ -70,8 +76,90 @@ std::vector<double> output_chainage(const Scene& scene, double finest_particle_s
   return chainage;
 }
 
+// The output files that go with the profile file: <stem>_stations.nc next to <stem>.nc.
+std::filesystem::path companion_path(const std::filesystem::path& output, std::string_view suffix) {
+  std::filesystem::path path = output;
+  path.replace_filename(fmt::format("{}_{}{}", output.stem().string(), suffix, output.extension().string()));
+  return path;
+}
+
+RunOutputs output_paths(const Scene& scene, const std::filesystem::path& profile) {
+  RunOutputs paths;
+  paths.profile = profile;
+  if (scene.stations) paths.stations = companion_path(profile, "stations");
+  if (scene.envelope) paths.envelope = companion_path(profile, "envelope");
+  if (scene.output.particle_interval_s) paths.particles = companion_path(profile, "particles");
+  return paths;
+}
+
+namespace {
+
+// Where points along the channel lie: on the case's centreline (chainage scaled onto its length, which the case
+// reader has checked to agree within 0.1 %), or on a local straight line.
+struct ChannelPlacement {
+  std::optional<Centreline> centreline;
+  std::optional<CoordinateReferenceSystem> crs;
+  std::optional<GeographicTransform> to_lon_lat;
+  double scale = 1.0;  // polyline length / channel length
+
+  explicit ChannelPlacement(const Scene& scene) {
+    if (!scene.centreline) return;
+    centreline.emplace(scene.centreline->x_m, scene.centreline->y_m);
+    crs = describe_crs(scene.centreline->crs);
+    to_lon_lat.emplace(scene.centreline->crs);
+    scale = centreline->length_m() / scene.channel.length_m;
+  }
+
+  PlacedPoints place(std::span<const double> chainage_m) const {
+    PlacedPoints points;
+    for (const double s : chainage_m) {
+      if (!centreline) {
+        points.x_m.push_back(s);
+        points.y_m.push_back(0.0);
+        continue;
+      }
+      const auto [x, y] = centreline->point_at(s * scale);
+      const auto [lon, lat] = to_lon_lat->lon_lat(x, y);
+      points.x_m.push_back(x);
+      points.y_m.push_back(y);
+      points.lon_deg.push_back(lon);
+      points.lat_deg.push_back(lat);
+    }
+    return points;
+  }
+};
+
+// Record times: the listed ones, every interval from t = 0, and the end; sorted, without repeats.
+std::vector<double> record_times(const Scene& scene) {
+  std::vector<double> times = scene.output.times_s;
+  if (scene.output.interval_s > 0.0) {
+    for (long long k = 0;; ++k) {
+      const double t = static_cast<double>(k) * scene.output.interval_s;
+      if (t > scene.duration_s * (1.0 + 1e-12)) break;
+      times.push_back(std::min(t, scene.duration_s));
+    }
+  }
+  times.push_back(scene.duration_s);
+  std::sort(times.begin(), times.end());
+  times.erase(std::unique(times.begin(), times.end()), times.end());
+  return times;
+}
+
+// A sampling clock: due at 0, interval, 2 interval, ... (computed by multiplication, so no drift).
+struct SampleClock {
+  double interval_s = 0.0;
+  long long taken = 0;
+  double next_s() const { return static_cast<double>(taken) * interval_s; }
+};
+
+}  // namespace
+
 RunReport run_scene(const Scene& scene, const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
+  const RunOutputs paths = output_paths(scene, options.output);
+  // Refuse before anything is simulated or written: one existing output keeps every file untouched.
+  for (const auto& path : {std::optional(paths.profile), paths.stations, paths.envelope, paths.particles})
+    if (path) refuse_existing_output(*path, options.overwrite);
   Simulation sim(scene);
   const SceneReference ref = reference_for(scene);
   // The step's exact solution depends on the closure across the step: energy is the reference, the
@@ -85,6 +173,7 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
   report.initial_particles = sim.particles().size();
   report.initial_volume = sim.ledger().initial;
   report.output = options.output;
+  report.outputs = paths;
 
   const ParticleSet& p0 = sim.particles();
   const Eigen::ArrayXd initial_spacing = p0.volume / p0.wetted_area;
@@ -92,47 +181,134 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
   report.grid_points = chainage.size();
   const Eigen::ArrayXd initial_surface = p0.depth_m + p0.bed_elevation_m;
 
-  ProfileWriter writer(options.output, chainage, {"", scene.source_file, scene.name, ""}, options.overwrite);
+  const ChannelPlacement placement(scene);
+  ProfileLayout layout;
+  layout.chainage_m = chainage;
+  layout.nodes = placement.place(chainage);
+  layout.crs = placement.crs;
+  if (placement.centreline) {
+    layout.centreline_x_m = placement.centreline->x_m();
+    layout.centreline_y_m = placement.centreline->y_m();
+  } else {
+    layout.centreline_x_m = {0.0, scene.channel.length_m};
+    layout.centreline_y_m = {0.0, 0.0};
+  }
+  layout.fields = scene.output.fields;
+  OutputMetadata metadata;
+  metadata.scene_name = scene.name;
+  metadata.case_file = scene.source_file;
+  metadata.case_file_sha256 = scene.source_sha256;
+  metadata.overrides = scene.overrides;
+  metadata.time_units = "seconds since " + scene.output.start_time;
+  const WriterSettings settings{scene.output.deflate_level, scene.output.significant_digits, scene.output.sync_every};
+  ProfileWriter writer(paths.profile, layout, metadata, settings, options.overwrite);
+
   const auto bed = [&sim](double x) { return sim.bathymetry().elevation_m(x); };
   // The width at the bed: unit-width and rectangular sections have one width at every depth (a section
   // whose width varies with depth will need the local depth here).
   const auto width = [&sim](double x) { return sim.section().top_width_m(0.0, x); };
-
-  const auto grid_now = [&] {
-    return interpolate_profile(chainage, view_of(sim.neighbour_cloud()), scene.numerics.dry_depth_m, bed, width,
-                               scene.particles.kernel);
+  const auto fields_at = [&](std::span<const double> points) {
+    ProfileFields fields = interpolate_profile(points, view_of(sim.neighbour_cloud()), scene.numerics.dry_depth_m, bed,
+                                               width, scene.particles.kernel);
+    add_froude_numbers(fields, scene.gravity_m_per_s2);
+    return fields;
   };
+  const auto grid_now = [&] { return fields_at(chainage); };
+
+  // Stations, envelope and particles: each its own file and clock.
+  std::vector<Station> stations;
+  std::vector<double> station_chainage;
+  if (scene.stations) {
+    for (const StationSpec& s : scene.stations->stations) {
+      stations.push_back({s.name, s.chainage_m});
+      station_chainage.push_back(s.chainage_m);
+    }
+  }
+  const PlacedPoints station_places = placement.place(station_chainage);
+  const auto define_crs = [&]() -> std::function<VariableId(NetcdfFile&)> {
+    if (!placement.crs) return {};
+    return [&](NetcdfFile& file) { return define_crs_variable(file, *placement.crs); };
+  }();
+  std::optional<StationWriter> station_writer;
+  std::optional<SampleClock> station_clock, envelope_clock, particle_clock;
+  if (scene.stations) {
+    station_writer.emplace(*paths.stations, stations, &station_places, define_crs, metadata, settings,
+                           options.overwrite);
+    station_clock = SampleClock{scene.stations->interval_s};
+  }
+  std::optional<FloodEnvelope> node_envelope, station_envelope;
+  if (scene.envelope) {
+    node_envelope.emplace(chainage.size(), scene.envelope->arrival_depth_m);
+    if (scene.stations) station_envelope.emplace(stations.size(), scene.envelope->arrival_depth_m);
+    envelope_clock = SampleClock{scene.envelope->interval_s};
+  }
+  std::optional<ParticleTrajectoryWriter> particle_writer;
+  long long next_particle_id = 1;
+  if (scene.output.particle_interval_s) {
+    particle_writer.emplace(*paths.particles, metadata, settings, options.overwrite);
+    particle_clock = SampleClock{*scene.output.particle_interval_s};
+    // Ids live in a registered column, so they follow the particles through sorting and removal; an entrant from
+    // an open end arrives with id 0 and is numbered at the next snapshot.
+    sim.particles().register_column("particle_id");
+  }
+  const auto write_particles = [&] {
+    ParticleSet& p = sim.particles();
+    Eigen::ArrayXd& ids = p.column("particle_id");
+    std::vector<long long> id(p.size());
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      const auto i = static_cast<Eigen::Index>(k);
+      if (ids[i] == 0.0) ids[i] = static_cast<double>(next_particle_id++);
+      id[k] = static_cast<long long>(ids[i]);
+    }
+    particle_writer->write_record(sim.time_s(), {.particle_id = id,
+                                                 .chainage_m = span_of(p.position_m),
+                                                 .velocity_m_per_s = span_of(p.velocity_m_per_s),
+                                                 .depth_m = span_of(p.depth_m),
+                                                 .volume = span_of(p.volume),
+                                                 .bed_elevation_m = span_of(p.bed_elevation_m)});
+  };
+
   // With [steady], the run samples the grid every window / 20 and stops at the first steady window: that
   // record is the last.
   std::optional<SteadyStateMonitor> monitor;
-  if (scene.steady) monitor.emplace(*scene.steady, chainage.size());
-  long long samples_taken = 0;
+  std::optional<SampleClock> steady_clock;
+  if (scene.steady) {
+    monitor.emplace(*scene.steady, chainage.size());
+    steady_clock = SampleClock{monitor->sample_interval_s(), 1};  // the first sample after one interval
+  }
 
-  std::vector<double> times = scene.output.times_s;
-  if (times.empty() || times.back() < scene.duration_s) times.push_back(scene.duration_s);
+  const std::vector<double> times = record_times(scene);
+  std::size_t next_record = 0;
   try {
-    for (double t : times) {
-      if (monitor) {
-        while (sim.time_s() < t && !monitor->steady()) {
-          const double next_sample = static_cast<double>(samples_taken + 1) * monitor->sample_interval_s();
-          const bool sample = next_sample <= t;
-          sim.advance_to(sample ? next_sample : t);
-          if (sample) {
-            ++samples_taken;
-            monitor->add_sample(sim.time_s(), grid_now());
-          }
-        }
-      } else if (t > sim.time_s()) {
-        sim.advance_to(t);
+    while (next_record < times.size()) {
+      double next = times[next_record];
+      for (const auto& clock : {station_clock, envelope_clock, particle_clock, steady_clock})
+        if (clock) next = std::min(next, clock->next_s());
+      if (next > sim.time_s()) sim.advance_to(next);
+      const double now = sim.time_s();
+      const auto due = [now](std::optional<SampleClock>& clock) {
+        if (!clock || clock->next_s() > now) return false;
+        ++clock->taken;
+        return true;
+      };
+      if (due(station_clock)) station_writer->write_record(now, fields_at(station_chainage));
+      if (due(envelope_clock)) {
+        node_envelope->add(now, grid_now());
+        if (station_envelope) station_envelope->add(now, fields_at(station_chainage));
       }
+      if (due(particle_clock)) write_particles();
+      if (due(steady_clock)) monitor->add_sample(now, grid_now());
+      const bool steady_now = monitor && monitor->steady();
+      if (times[next_record] > now && !steady_now) continue;
+      ++next_record;
       const ProfileFields grid = grid_now();
-      writer.write_record(sim.time_s(), grid, {sim.ledger().current, sim.ledger().inflow(), sim.ledger().outflow()});
-      const bool last = t == times.back() || (monitor && monitor->steady());
+      writer.write_record(now, grid, {sim.ledger().current, sim.ledger().inflow(), sim.ledger().outflow()});
+      const bool last = next_record == times.size() || steady_now;
       // A steady solution describes the end of the run only.
       RecordReport record;
-      record.time_s = sim.time_s();
+      record.time_s = now;
       report.records.push_back(!ref.steady || last ? compare(sim, ref, alternative, chainage, grid) : record);
-      if (monitor && monitor->steady()) break;
+      if (steady_now) break;
     }
   } catch (const InstabilityError& e) {
     report.failure = e.what();
@@ -141,6 +317,14 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
     const SteadyStateMonitor::WindowMeans& means = monitor->last_window();
     writer.write_steady_means(means.water_depth_m, means.velocity_m_per_s, means.discharge_m3_per_s, means.start_s,
                               means.end_s);
+  }
+  if (station_writer) station_writer->close();
+  if (particle_writer) particle_writer->close();
+  if (node_envelope) {
+    write_envelope_file(*paths.envelope, chainage, *node_envelope, stations,
+                        station_envelope ? &*station_envelope : nullptr,
+                        {&layout.nodes, stations.empty() ? nullptr : &station_places, define_crs}, metadata, settings,
+                        options.overwrite);
   }
   writer.close();
 
@@ -238,6 +422,8 @@ std::string format_report(const RunReport& r) {
   }
   if (r.still_water) s += fmt::format("max |surface - initial surface| {:.3e} m\n", r.max_surface_change_m);
   s += fmt::format("output: {}\n", r.output.string());
+  for (const auto& path : {r.outputs.stations, r.outputs.envelope, r.outputs.particles})
+    if (path) s += fmt::format("        {}\n", path->string());
   if (r.failure) s += "FAILED: " + *r.failure + "\n";
   return s;
 }

@@ -27,6 +27,14 @@ struct SteadyReport {
   double depth_residual = 0.0, discharge_residual = 0.0, tolerance = 0.0, window_s = 0.0;
 };
 
+// The files a run writes: the profile file, and the station, envelope and particle files a case asks for, named
+// <stem>_stations.nc, <stem>_envelope.nc, <stem>_particles.nc beside it.
+struct RunOutputs {
+  std::filesystem::path profile;
+  std::optional<std::filesystem::path> stations, envelope, particles;
+};
+RunOutputs output_paths(const Scene& scene, const std::filesystem::path& profile);
+
 struct RunReport {
   std::string scene_name, reference_name;
   std::size_t initial_particles = 0, final_particles = 0, grid_points = 0;
@@ -43,6 +51,7 @@ struct RunReport {
   double max_surface_change_m = 0.0, max_speed_m_per_s = 0.0;  // over the final particles
   std::vector<RecordReport> records;
   std::filesystem::path output;
+  RunOutputs outputs;
   std::optional<std::string> failure;  // an instability diagnosis; the records before it were written
 };
 

@@ -6,7 +6,9 @@
 #include <netcdf.h>
 
 #include <chrono>
+#include <cmath>
 #include <ctime>
+#include <system_error>
 
 namespace swesph {
 
@@ -20,6 +22,29 @@ std::string utc_timestamp_now() {
 }
 
 }  // namespace
+
+void refuse_existing_output(const std::filesystem::path& path, bool overwrite) {
+  std::error_code error;
+  // symlink_status: a dangling symlink is an existing entry that nc_create would follow and write through.
+  const bool exists = std::filesystem::exists(std::filesystem::symlink_status(path, error));
+  if (exists && !overwrite) {
+    throw OutputError(fmt::format(
+        "output file '{}' already exists; pass --overwrite to replace it, or choose another -o path", path.string()));
+  }
+}
+
+NetcdfFile create_output_file(const std::filesystem::path& path, bool overwrite) {
+  refuse_existing_output(path, overwrite);
+  return NetcdfFile::create(path, overwrite ? NetcdfFile::CreateMode::Overwrite : NetcdfFile::CreateMode::FailIfExists);
+}
+
+std::vector<double> with_fill_values(std::span<const double> values) {
+  std::vector<double> filled(values.begin(), values.end());
+  for (double& value : filled) {
+    if (std::isnan(value)) value = static_cast<double>(field_fill_value);
+  }
+  return filled;
+}
 
 std::string_view swesph_version_text() {
 #ifdef SWESPH_VERSION
@@ -41,8 +66,11 @@ void write_global_attributes(NetcdfFile& file, const OutputMetadata& metadata, s
   file.put_attribute(global_attributes, "Conventions", conventions);
   file.put_attribute(global_attributes, "title", ascii_only(title));
   file.put_attribute(global_attributes, "institution", "swesph users");
+  std::string overrides;
+  for (const std::string& text : metadata.overrides) overrides += fmt::format(" --set {}", text);
   file.put_attribute(global_attributes, "source",
-                     ascii_only(fmt::format("{}; case file: {}{}", swesph_version_text(), case_file, digest)));
+                     ascii_only(fmt::format("{}; case file: {}{}{}", swesph_version_text(), case_file, digest,
+                                            overrides.empty() ? "" : "; overrides:" + overrides)));
   file.put_attribute(global_attributes, "history", ascii_only(history));
   file.put_attribute(global_attributes, "references",
                      "SPH shallow water: Vacondio et al., J. Hydraul. Eng. 138(6), 2012; "

@@ -1,8 +1,11 @@
 // What every output file of a run shares: the global attributes that identify it (CF 1.8 section 2.6) and the
 // writer settings from the case's [output] table (chunking, compression, quantisation, how often to sync).
 #pragma once
+#include <filesystem>
+#include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "output/netcdf_file.hpp"
 
@@ -10,9 +13,10 @@ namespace swesph {
 
 struct OutputMetadata {
   std::string scene_name;
-  std::string case_file;         // path as given; empty for the embedded default scene
-  std::string case_file_sha256;  // hex digest of the case file's bytes; empty for the embedded default
-  std::string history;           // empty: one line with the creation time (UTC) and the swesph version
+  std::string case_file;               // path as given; empty for the embedded default scene
+  std::string case_file_sha256;        // hex digest of the case text's bytes (sha256sum of the case file)
+  std::vector<std::string> overrides;  // --set overrides applied on top of the case file, as typed
+  std::string history;                 // empty: one line with the creation time (UTC) and the swesph version
   std::string time_units = "seconds since 1970-01-01 00:00:00";  // CF time units: "seconds since <scene start>"
 };
 
@@ -21,6 +25,15 @@ struct WriterSettings {
   int significant_digits = 0;  // > 0: quantise floats to this many decimal digits (netCDF-C BitRound); 0: exact
   int sync_every = 1;          // nc_sync after every this many records (1: each record survives a kill)
 };
+
+// Throws OutputError if path exists (a dangling symlink counts) and overwrite is false: the message names the file
+// and --overwrite.
+void refuse_existing_output(const std::filesystem::path& path, bool overwrite);
+// A new netCDF-4 output file at path, after refuse_existing_output; without overwrite, NC_NOCLOBBER also keeps a
+// file created between the check and the create intact.
+NetcdfFile create_output_file(const std::filesystem::path& path, bool overwrite);
+// The values with NaN replaced by field_fill_value (declared below), as float fields store missing values.
+std::vector<double> with_fill_values(std::span<const double> values);
 
 // "swesph <version>"
 std::string_view swesph_version_text();

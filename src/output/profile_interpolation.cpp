@@ -120,4 +120,13 @@ ProfileFields interpolate_profile(std::span<const double> chainage_m, const Part
   });
 }
 
+void add_froude_numbers(ProfileFields& fields, double gravity_m_per_s2) {
+  fields.froude_number.assign(fields.water_depth_m.size(), std::numeric_limits<double>::quiet_NaN());
+  for (std::size_t k = 0; k < fields.water_depth_m.size(); ++k) {
+    if (fields.wet[k] != 0)
+      fields.froude_number[k] =
+          std::abs(fields.velocity_m_per_s[k]) / std::sqrt(gravity_m_per_s2 * fields.water_depth_m[k]);
+  }
+}
+
 }  // namespace swesph

@@ -47,7 +47,11 @@ struct ProfileFields {
   std::vector<double> velocity_m_per_s;           // NaN at dry points
   std::vector<double> discharge_m3_per_s;         // NaN at dry points; m^2/s for unit width (width_at == 1)
   std::vector<signed char> wet;                   // 1 wet, 0 dry
+  std::vector<double> froude_number;              // |u| / sqrt(g d); NaN at dry points; filled by add_froude_numbers
 };
+
+// Fr = |u| / sqrt(g d) at each point (the depth is the hydraulic depth A/B of the sections supported so far).
+void add_froude_numbers(ProfileFields& fields, double gravity_m_per_s2);
 
 // Interpolates the particle fields onto chainage_m (m, any order). dry_depth_m is the depth (m) below which a
 // point counts as dry; bed_elevation_at and width_at give the bed elevation (m) and the channel width (m; 1 for

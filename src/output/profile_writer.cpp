@@ -1,37 +1,24 @@
-// Writes the profile file (schema in profile_writer.hpp and data/DESIGN.md section 6): header at construction, then one
-// synced record per write_record. Field variables are float: 7 significant digits resolve 1 um of a 10 m depth and
-// 0.1 mm of a 1000 m surface elevation, and halve the file against double.
+// Writes the profile file (schema in profile_writer.hpp and data/DESIGN.md section 6): header at construction, then
+// one record per write_record, flushed every sync_every records. Field variables are float: 7 significant digits
+// resolve 1 um of a 10 m depth and 0.1 mm of a 1000 m surface elevation, and halve the file against double.
 #include "output/profile_writer.hpp"
 
-#include <fmt/chrono.h>
 #include <fmt/format.h>
 #include <netcdf.h>
 
 #include <array>
-#include <chrono>
 #include <cmath>
-#include <ctime>
 #include <system_error>
 
 namespace swesph {
 
 namespace {
 
-#ifdef SWESPH_VERSION
-constexpr const char* swesph_version_text = "swesph " SWESPH_VERSION;
-#else
-constexpr const char* swesph_version_text = "swesph";
-#endif
-
-// Dry nodes and other missing values; the value of data/channel_profiles.cdl, far outside any physical field.
-constexpr float field_fill_value = -9999.0f;
-// data/DESIGN.md section 6 asks for deflate level 1-4; 2 is most of level 4's gain at a fraction of its cost.
-constexpr int deflate_level = 2;
-
 // One (time, chainage) float field of the file and the ProfileFields column it is written from.
 struct RecordField {
+  ProfileField field;
   const char* name;
-  const char* standard_name;
+  const char* standard_name;  // nullptr: CF has none
   const char* long_name;
   const char* units;
   const char* cell_methods;
@@ -39,22 +26,31 @@ struct RecordField {
   std::vector<double> ProfileFields::*values;
 };
 
-// Names and standard names from data/DESIGN.md section 6 (checked against the CF standard name table v83). When the
-// UGRID mesh is added, the `mesh`, `location` and `coordinates` attributes go on every entry here.
-const std::array<RecordField, 4> record_fields{{
-    {"water_depth", "sea_floor_depth_below_sea_surface", "water depth", "m", "time: point", nullptr,
-     &ProfileFields::water_depth_m},
-    {"water_surface_elevation", "water_surface_height_above_reference_datum", "water surface elevation", "m",
-     "time: point", nullptr, &ProfileFields::water_surface_elevation_m},
-    {"velocity", "sea_water_x_velocity", "depth-averaged velocity along the channel", "m s-1",
+// Names and standard names from data/DESIGN.md section 6, checked against the CF standard name table v83
+// (data/cf_standard_names_used.txt lists them with the table version; a unit test checks them against the table).
+const std::array<RecordField, 5> float_fields{{
+    {ProfileField::WaterDepth, "water_depth", "sea_floor_depth_below_sea_surface", "water depth", "m", "time: point",
+     nullptr, &ProfileFields::water_depth_m},
+    {ProfileField::WaterSurfaceElevation, "water_surface_elevation", "water_surface_height_above_reference_datum",
+     "water surface elevation", "m", "time: point", nullptr, &ProfileFields::water_surface_elevation_m},
+    {ProfileField::Velocity, "velocity", "sea_water_x_velocity", "depth-averaged velocity along the channel", "m s-1",
      "time: point depth: mean", "positive downstream (in the direction of increasing chainage)",
      &ProfileFields::velocity_m_per_s},
-    {"discharge", "water_volume_transport_in_river_channel", "discharge", "m3 s-1", "time: point", nullptr,
-     &ProfileFields::discharge_m3_per_s},
+    {ProfileField::Discharge, "discharge", "water_volume_transport_in_river_channel", "discharge", "m3 s-1",
+     "time: point", nullptr, &ProfileFields::discharge_m3_per_s},
+    {ProfileField::FroudeNumber, "froude_number", nullptr, "Froude number |u| / sqrt(g d)", "1", "time: point",
+     "above 1 supercritical, below 1 subcritical", &ProfileFields::froude_number},
 }};
 
+const RecordField* float_field(ProfileField field) {
+  for (const RecordField& entry : float_fields)
+    if (entry.field == field) return &entry;
+  return nullptr;  // ProfileField::Wet: a byte flag
+}
+
 // Checks the arguments before anything touches the disk, so a rejected call leaves no half-written file.
-NetcdfFile create_profile_file(const std::filesystem::path& path, std::span<const double> chainage_m, bool overwrite) {
+NetcdfFile create_profile_file(const std::filesystem::path& path, const ProfileLayout& layout, bool overwrite) {
+  const auto& chainage_m = layout.chainage_m;
   if (chainage_m.empty()) {
     throw OutputError(fmt::format("profile file '{}': no chainage points to write", path.string()));
   }
@@ -66,68 +62,179 @@ NetcdfFile create_profile_file(const std::filesystem::path& path, std::span<cons
           path.string(), i, chainage_m[i], chainage_m[i - 1]));
     }
   }
-  std::error_code error;
-  // symlink_status: a dangling symlink is an existing entry that nc_create would follow and write through.
-  const bool exists = std::filesystem::exists(std::filesystem::symlink_status(path, error));
-  if (exists && !overwrite) {
+  const PlacedPoints& nodes = layout.nodes;
+  const bool lon_lat_ok =
+      nodes.lon_deg.size() == (layout.crs ? chainage_m.size() : 0) && nodes.lat_deg.size() == nodes.lon_deg.size();
+  if (nodes.x_m.size() != chainage_m.size() || nodes.y_m.size() != chainage_m.size() || !lon_lat_ok ||
+      layout.centreline_x_m.size() < 2 || layout.centreline_y_m.size() != layout.centreline_x_m.size()) {
     throw OutputError(fmt::format(
-        "output file '{}' already exists; pass --overwrite to replace it, or choose another -o path", path.string()));
+        "profile file '{}': writer bug: {} chainage points but {} x, {} y, {} lon, {} lat (lon/lat only with a CRS); "
+        "{} centreline x and {} y vertices (at least 2)",
+        path.string(), chainage_m.size(), nodes.x_m.size(), nodes.y_m.size(), nodes.lon_deg.size(),
+        nodes.lat_deg.size(), layout.centreline_x_m.size(), layout.centreline_y_m.size()));
   }
-  // Even when not overwriting, NC_NOCLOBBER keeps a file created between the check and the create intact.
-  return NetcdfFile::create(path, overwrite ? NetcdfFile::CreateMode::Overwrite : NetcdfFile::CreateMode::FailIfExists);
-}
-
-std::string utc_timestamp_now() {
-  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-  std::tm utc{};
-  gmtime_r(&now, &utc);
-  return fmt::format("{:%Y-%m-%dT%H:%M:%SZ}", utc);
-}
-
-// Missing values (NaN) become the fill value; netCDF converts the doubles to the float variable and reports
-// NC_ERANGE for an infinite or out-of-range value, so a blown-up run fails loudly instead of writing garbage.
-std::vector<double> with_fill_values(const std::vector<double>& values) {
-  std::vector<double> filled(values);
-  for (double& value : filled) {
-    if (std::isnan(value)) value = static_cast<double>(field_fill_value);
-  }
-  return filled;
+  return create_output_file(path, overwrite);
 }
 
 bool same_value(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
 
 }  // namespace
 
-ProfileWriter::ProfileWriter(const std::filesystem::path& path, std::span<const double> chainage_m,
-                             const Metadata& metadata, bool overwrite)
-    : file_(create_profile_file(path, chainage_m, overwrite)), chainage_count_(chainage_m.size()) {
-  define_dimensions_and_coordinates(chainage_m);
+ProfileLayout ProfileLayout::straight(std::span<const double> chainage_m) {
+  ProfileLayout layout;
+  layout.chainage_m.assign(chainage_m.begin(), chainage_m.end());
+  layout.nodes.x_m = layout.chainage_m;
+  layout.nodes.y_m.assign(chainage_m.size(), 0.0);
+  const double first = chainage_m.empty() ? 0.0 : chainage_m.front();
+  const double last = chainage_m.empty() ? 0.0 : chainage_m.back();
+  layout.centreline_x_m = {first, last > first ? last : first + 1.0};
+  layout.centreline_y_m = {0.0, 0.0};
+  return layout;
+}
+
+ProfileWriter::ProfileWriter(const std::filesystem::path& path, ProfileLayout layout, const OutputMetadata& metadata,
+                             const WriterSettings& settings, bool overwrite)
+    : file_(create_profile_file(path, layout, overwrite)),
+      layout_(std::move(layout)),
+      metadata_(metadata),
+      settings_(settings),
+      chainage_count_(layout_.chainage_m.size()) {
+  define_mesh_and_place();
   define_field_variables();
-  define_global_attributes(metadata);
+  write_global_attributes(file_, metadata_,
+                          fmt::format("swesph 1D SPH shallow-water profiles: {}", metadata_.scene_name),
+                          "CF-1.8 UGRID-1.0");
+  file_.put_attribute(
+      global_attributes, "comment",
+      "Particle quantities interpolated onto fixed chainage nodes with the run's SPH kernel: depth by "
+      "summation, velocity and discharge (the particles' volume flux) Shepard-normalised; dry nodes have depth 0 "
+      "and other fields _FillValue");
   file_.end_definitions();
-  file_.put_values(chainage_variable_, chainage_m);
+
+  // The time-independent part: coordinates, mesh and centreline.
+  file_.put_values(file_.variable("chainage"), layout_.chainage_m);
+  file_.put_values(file_.variable("mesh1d_node_x"), layout_.nodes.x_m);
+  file_.put_values(file_.variable("mesh1d_node_y"), layout_.nodes.y_m);
+  if (layout_.crs) {
+    file_.put_values(file_.variable("lon"), layout_.nodes.lon_deg);
+    file_.put_values(file_.variable("lat"), layout_.nodes.lat_deg);
+  }
+  if (chainage_count_ > 1) {
+    std::vector<int> edges;
+    for (std::size_t k = 0; k + 1 < chainage_count_; ++k) {
+      edges.push_back(static_cast<int>(k));
+      edges.push_back(static_cast<int>(k + 1));
+    }
+    file_.put_values(file_.variable("mesh1d_edge_nodes"), std::span<const int>(edges));
+  }
+  const std::array<int, 1> vertex_count{static_cast<int>(layout_.centreline_x_m.size())};
+  file_.put_values(file_.variable("centreline_node_count"), std::span<const int>(vertex_count));
+  file_.put_values(file_.variable("centreline_x"), layout_.centreline_x_m);
+  file_.put_values(file_.variable("centreline_y"), layout_.centreline_y_m);
+  const std::array<double, 1> reach_length{layout_.chainage_m.back() - layout_.chainage_m.front()};
+  file_.put_values(file_.variable("reach_length"), reach_length);
   file_.sync();  // a run killed before its first record still leaves a readable header
 }
 
-void ProfileWriter::define_dimensions_and_coordinates(std::span<const double> chainage_m) {
+void ProfileWriter::define_mesh_and_place() {
   time_dimension_ = file_.define_dimension("time", NetcdfFile::unlimited);
-  chainage_dimension_ = file_.define_dimension("chainage", chainage_m.size());
+  chainage_dimension_ = file_.define_dimension("chainage", chainage_count_);
+  const DimensionId two = file_.define_dimension("two", 2);
+  const DimensionId reach = file_.define_dimension("reach", 1);
+  const DimensionId vertices = file_.define_dimension("centreline_node", layout_.centreline_x_m.size());
+  const bool placed = layout_.crs.has_value();
+  if (placed) define_crs_variable(file_, *layout_.crs);
 
-  // The scene has no calendar start yet, so time 0 of the run is mapped to the Unix epoch: decoded times are
-  // then 1970-01-01 plus the simulated time. When scenes gain a start date it goes here (data/DESIGN.md:
-  // "seconds since <scene start>").
   time_variable_ = file_.define_variable("time", NC_DOUBLE, std::array{time_dimension_});
   file_.put_attribute(time_variable_, "standard_name", "time");
   file_.put_attribute(time_variable_, "long_name", "time");
   file_.put_attribute(time_variable_, "axis", "T");
-  file_.put_attribute(time_variable_, "units", "seconds since 1970-01-01 00:00:00");
+  file_.put_attribute(time_variable_, "units", metadata_.time_units);
   file_.put_attribute(time_variable_, "calendar", "standard");
 
   // Coordinates carry no _FillValue (CF) and chainage no axis attribute: it is a distance along a curved
   // centreline, not an X axis (data/DESIGN.md section 6).
-  chainage_variable_ = file_.define_variable("chainage", NC_DOUBLE, std::array{chainage_dimension_});
-  file_.put_attribute(chainage_variable_, "long_name", "distance along channel centreline from upstream boundary");
-  file_.put_attribute(chainage_variable_, "units", "m");
+  const VariableId chainage = file_.define_variable("chainage", NC_DOUBLE, std::array{chainage_dimension_});
+  file_.put_attribute(chainage, "long_name", "distance along channel centreline from upstream boundary");
+  file_.put_attribute(chainage, "units", "m");
+
+  // UGRID 1.0 1D mesh: nodes at the output chainages, one edge between each pair of neighbours.
+  const VariableId mesh = file_.define_variable("mesh1d", NC_INT, std::span<const DimensionId>{});
+  file_.put_attribute(mesh, "cf_role", "mesh_topology");
+  file_.put_attribute(mesh, "long_name", "Topology of the 1D channel (nodes at output chainages)");
+  file_.put_attribute(mesh, "topology_dimension", std::array<int, 1>{1});
+  file_.put_attribute(mesh, "node_coordinates", "mesh1d_node_x mesh1d_node_y");
+  if (chainage_count_ > 1) {
+    const DimensionId edge = file_.define_dimension("edge", chainage_count_ - 1);
+    file_.put_attribute(mesh, "edge_node_connectivity", "mesh1d_edge_nodes");
+    file_.put_attribute(mesh, "edge_dimension", "edge");
+    const VariableId edges = file_.define_variable("mesh1d_edge_nodes", NC_INT, std::array{edge, two});
+    file_.put_attribute(edges, "cf_role", "edge_node_connectivity");
+    file_.put_attribute(edges, "start_index", std::array<int, 1>{0});
+    file_.put_attribute(edges, "long_name", "nodes at the two ends of each channel segment");
+  }
+  const auto define_xy = [&](const char* name, DimensionId dimension, const char* axis_name, const char* what) {
+    const VariableId variable = file_.define_variable(name, NC_DOUBLE, std::array{dimension});
+    if (placed) {
+      file_.put_attribute(variable, "standard_name",
+                          axis_name[0] == 'x' ? "projection_x_coordinate" : "projection_y_coordinate");
+      file_.put_attribute(variable, "long_name",
+                          fmt::format("{} of {}", axis_name[0] == 'x' ? "easting" : "northing", what));
+      file_.put_attribute(variable, "grid_mapping", "crs");
+    } else {
+      file_.put_attribute(variable, "long_name",
+                          fmt::format("{} of {} in the local straight channel (x = chainage, y = 0)", axis_name, what));
+    }
+    file_.put_attribute(variable, "units", "m");
+    return variable;
+  };
+  define_xy("mesh1d_node_x", chainage_dimension_, "x", "output node");
+  define_xy("mesh1d_node_y", chainage_dimension_, "y", "output node");
+  if (placed) {
+    for (const auto& [name, standard_name, units] : std::array<std::array<const char*, 3>, 2>{
+             {{"lon", "longitude", "degrees_east"}, {"lat", "latitude", "degrees_north"}}}) {
+      const VariableId variable = file_.define_variable(name, NC_DOUBLE, std::array{chainage_dimension_});
+      file_.put_attribute(variable, "standard_name", standard_name);
+      file_.put_attribute(variable, "units", units);
+      file_.put_attribute(variable, "long_name", fmt::format("{} of output node", standard_name));
+    }
+  }
+
+  // The centreline as a CF 1.8 line geometry (section 7.5), which OGR reads as a layer; reach_length is the data
+  // variable that carries it.
+  const VariableId centreline = file_.define_variable("centreline", NC_INT, std::span<const DimensionId>{});
+  file_.put_attribute(centreline, "geometry_type", "line");
+  file_.put_attribute(centreline, "node_count", "centreline_node_count");
+  file_.put_attribute(centreline, "node_coordinates", "centreline_x centreline_y");
+  if (placed) file_.put_attribute(centreline, "grid_mapping", "crs");
+  file_.put_attribute(centreline, "long_name", "channel centreline geometry");
+  const VariableId node_count = file_.define_variable("centreline_node_count", NC_INT, std::array{reach});
+  file_.put_attribute(node_count, "long_name", "number of vertices in each reach centreline");
+  for (const char* axis : {"x", "y"}) {
+    const VariableId variable =
+        file_.define_variable(fmt::format("centreline_{}", axis), NC_DOUBLE, std::array{vertices});
+    if (placed)
+      file_.put_attribute(variable, "standard_name",
+                          axis[0] == 'x' ? "projection_x_coordinate" : "projection_y_coordinate");
+    else
+      file_.put_attribute(variable, "long_name", fmt::format("{} of centreline vertex, local straight channel", axis));
+    file_.put_attribute(variable, "units", "m");
+    file_.put_attribute(variable, "axis", axis[0] == 'x' ? "X" : "Y");
+  }
+  const VariableId reach_length = file_.define_variable("reach_length", NC_DOUBLE, std::array{reach});
+  file_.put_attribute(reach_length, "long_name", "length of reach along centreline");
+  file_.put_attribute(reach_length, "units", "m");
+  file_.put_attribute(reach_length, "geometry", "centreline");
+  if (placed) file_.put_attribute(reach_length, "grid_mapping", "crs");
+}
+
+void ProfileWriter::put_node_attributes(VariableId variable) {
+  NetcdfFile& file = file_;
+  file.put_attribute(variable, "mesh", "mesh1d");
+  file.put_attribute(variable, "location", "node");
+  file.put_attribute(variable, "coordinates",
+                     layout_.crs ? "lat lon mesh1d_node_x mesh1d_node_y" : "mesh1d_node_x mesh1d_node_y");
+  if (layout_.crs) file.put_attribute(variable, "grid_mapping", "crs");
 }
 
 void ProfileWriter::define_field_variables() {
@@ -135,36 +242,50 @@ void ProfileWriter::define_field_variables() {
   const std::array record_dimensions{time_dimension_, chainage_dimension_};
 
   // The bed does not change during a run (the Exner bed update is off), so it is stored once, over chainage.
-  bed_variable_ = file_.define_variable("mesh1d_node_z", NC_FLOAT, std::array{chainage_dimension_});
-  file_.define_fill_value(bed_variable_, field_fill_value);
+  // mesh1d_node_z: the name QGIS shows as the bed elevation of a UGRID mesh.
+  bed_variable_ = define_float_field(file_, "mesh1d_node_z", std::array{chainage_dimension_}, {}, settings_);
   file_.put_attribute(bed_variable_, "standard_name", "ground_level_altitude");
   file_.put_attribute(bed_variable_, "long_name", "channel bed elevation");
   file_.put_attribute(bed_variable_, "units", "m");
   file_.put_attribute(bed_variable_, "positive", "up");
+  put_node_attributes(bed_variable_);
 
-  record_variables_.clear();
-  for (const RecordField& field : record_fields) {
-    const VariableId variable = file_.define_variable(field.name, NC_FLOAT, record_dimensions);
-    file_.define_chunking(variable, record_chunk);
-    file_.define_compression(variable, /*shuffle=*/true, deflate_level);
-    file_.define_fill_value(variable, field_fill_value);
-    file_.put_attribute(variable, "standard_name", field.standard_name);
-    file_.put_attribute(variable, "long_name", field.long_name);
-    file_.put_attribute(variable, "units", field.units);
-    file_.put_attribute(variable, "cell_methods", field.cell_methods);
-    if (field.comment != nullptr) file_.put_attribute(variable, "comment", field.comment);
-    record_variables_.push_back(variable);
+  field_variables_.clear();
+  for (const ProfileField field : layout_.fields) {
+    const RecordField* entry = float_field(field);
+    if (entry == nullptr) {
+      // No _FillValue on the flag: every node is either wet or dry, and a fill attribute would make xarray decode
+      // the flag to float with NaN. CF gives it no standard name; units "1" marks it dimensionless.
+      const VariableId wet = file_.define_variable("wet", NC_BYTE, record_dimensions);
+      file_.define_chunking(wet, record_chunk);
+      if (settings_.deflate_level > 0) file_.define_compression(wet, /*shuffle=*/true, settings_.deflate_level);
+      file_.put_attribute(wet, "long_name", "wet/dry state");
+      file_.put_attribute(wet, "units", "1");
+      file_.put_attribute(wet, "flag_values", std::array<signed char, 2>{0, 1});
+      file_.put_attribute(wet, "flag_meanings", "dry wet");
+      put_node_attributes(wet);
+      field_variables_.push_back(wet);
+      continue;
+    }
+    const VariableId variable = define_float_field(file_, entry->name, record_dimensions, record_chunk, settings_);
+    if (entry->standard_name != nullptr) file_.put_attribute(variable, "standard_name", entry->standard_name);
+    file_.put_attribute(variable, "long_name", entry->long_name);
+    file_.put_attribute(variable, "units", entry->units);
+    file_.put_attribute(variable, "cell_methods", entry->cell_methods);
+    if (entry->comment != nullptr) file_.put_attribute(variable, "comment", entry->comment);
+    put_node_attributes(variable);
+    field_variables_.push_back(variable);
   }
-
-  // No _FillValue on the flag: every node is either wet or dry, and a fill attribute would make xarray decode
-  // the flag to float with NaN. CF gives it no standard name; units "1" marks it dimensionless.
-  wet_variable_ = file_.define_variable("wet", NC_BYTE, record_dimensions);
-  file_.define_chunking(wet_variable_, record_chunk);
-  file_.define_compression(wet_variable_, /*shuffle=*/true, deflate_level);
-  file_.put_attribute(wet_variable_, "long_name", "wet/dry state");
-  file_.put_attribute(wet_variable_, "units", "1");
-  file_.put_attribute(wet_variable_, "flag_values", std::array<signed char, 2>{0, 1});
-  file_.put_attribute(wet_variable_, "flag_meanings", "dry wet");
+  extra_variables_.clear();
+  for (const ExtraField& extra : layout_.extra_fields) {
+    const VariableId variable = define_float_field(file_, extra.name, record_dimensions, record_chunk, settings_);
+    if (!extra.standard_name.empty()) file_.put_attribute(variable, "standard_name", extra.standard_name);
+    file_.put_attribute(variable, "long_name", ascii_only(extra.long_name));
+    file_.put_attribute(variable, "units", extra.units);
+    file_.put_attribute(variable, "cell_methods", "time: point depth: mean");
+    put_node_attributes(variable);
+    extra_variables_.push_back(variable);
+  }
 
   // The volume ledger, in double: it closes to round-off, and float would hide that.
   volume_variables_.clear();
@@ -181,36 +302,9 @@ void ProfileWriter::define_field_variables() {
   }
 }
 
-void ProfileWriter::define_global_attributes(const Metadata& metadata) {
-  const std::string scene = metadata.scene_name.empty() ? std::string("unnamed scene") : metadata.scene_name;
-  const std::string case_file =
-      metadata.source_case_file.empty() ? std::string("embedded default scene") : metadata.source_case_file;
-  const std::string title =
-      metadata.title.empty() ? fmt::format("swesph 1D SPH shallow-water profiles: {}", scene) : metadata.title;
-  const std::string history = metadata.history.empty()
-                                  ? fmt::format("{} {}: profile output of scene '{}' from {}", utc_timestamp_now(),
-                                                swesph_version_text, scene, case_file)
-                                  : metadata.history;
-
-  // "CF-1.8" alone until the UGRID mesh is written; then "CF-1.8 UGRID-1.0" (not CF-1.11: GDAL 3.6 misreads it).
-  file_.put_attribute(global_attributes, "Conventions", "CF-1.8");
-  file_.put_attribute(global_attributes, "title", ascii_only(title));
-  file_.put_attribute(global_attributes, "source",
-                      ascii_only(fmt::format("{}; case file: {}", swesph_version_text, case_file)));
-  file_.put_attribute(global_attributes, "history", ascii_only(history));
-  file_.put_attribute(global_attributes, "references",
-                      "SPH shallow water: Vacondio et al., J. Hydraul. Eng. 138(6), 2012; "
-                      "CF conventions 1.8: https://cfconventions.org");
-  file_.put_attribute(
-      global_attributes, "comment",
-      "Particle quantities interpolated onto fixed chainage nodes with the run's SPH kernel: depth by "
-      "summation, velocity and discharge (the particles' volume flux) Shepard-normalised; dry nodes have depth 0 "
-      "and other fields _FillValue");
-  file_.put_attribute(global_attributes, "scene_name", ascii_only(scene));
-}
-
-void ProfileWriter::check_record(double time_s, const ProfileFields& fields) const {
-  const auto check_length = [&](std::size_t length, const char* variable) {
+void ProfileWriter::check_record(double time_s, const ProfileFields& fields,
+                                 std::span<const std::vector<double>> extra) const {
+  const auto check_length = [&](std::size_t length, std::string_view variable) {
     if (length != chainage_count_) {
       throw OutputError(
           fmt::format("profile file '{}', variable '{}': record has {} values, the file has {} "
@@ -218,9 +312,19 @@ void ProfileWriter::check_record(double time_s, const ProfileFields& fields) con
                       file_.path().string(), variable, length, chainage_count_));
     }
   };
-  for (const RecordField& field : record_fields) check_length((fields.*field.values).size(), field.name);
+  for (const ProfileField field : layout_.fields) {
+    const RecordField* entry = float_field(field);
+    if (entry != nullptr)
+      check_length((fields.*entry->values).size(), entry->name);
+    else
+      check_length(fields.wet.size(), "wet");
+  }
   check_length(fields.bed_elevation_m.size(), "mesh1d_node_z");
-  check_length(fields.wet.size(), "wet");
+  if (extra.size() != layout_.extra_fields.size()) {
+    throw OutputError(fmt::format("profile file '{}': record has {} module fields, the file has {}",
+                                  file_.path().string(), extra.size(), layout_.extra_fields.size()));
+  }
+  for (std::size_t k = 0; k < extra.size(); ++k) check_length(extra[k].size(), layout_.extra_fields[k].name);
 
   if (!std::isfinite(time_s) || (records_written_ > 0 && !(time_s > last_time_s_))) {
     throw OutputError(
@@ -252,7 +356,7 @@ void ProfileWriter::write_steady_means(std::span<const double> depth_m, std::spa
   const VariableId time = file_.define_variable("steady_time", NC_DOUBLE, std::span<const DimensionId>{});
   file_.put_attribute(time, "standard_name", "time");
   file_.put_attribute(time, "long_name", "time of the steady window (its end)");
-  file_.put_attribute(time, "units", "seconds since 1970-01-01 00:00:00");
+  file_.put_attribute(time, "units", metadata_.time_units);
   file_.put_attribute(time, "calendar", "standard");
   file_.put_attribute(time, "bounds", "steady_time_bounds");
   const VariableId bounds = file_.define_variable("steady_time_bounds", NC_DOUBLE, std::array{bounds_dimension});
@@ -273,26 +377,28 @@ void ProfileWriter::write_steady_means(std::span<const double> depth_m, std::spa
   }};
   std::vector<VariableId> variables;
   for (const Mean& mean : means) {
-    const VariableId variable = file_.define_variable(mean.name, NC_FLOAT, std::array{chainage_dimension_});
-    file_.define_fill_value(variable, field_fill_value);
+    const VariableId variable = define_float_field(file_, mean.name, std::array{chainage_dimension_}, {}, settings_);
     file_.put_attribute(variable, "standard_name", mean.standard_name);
     file_.put_attribute(variable, "long_name", mean.long_name);
     file_.put_attribute(variable, "units", mean.units);
-    file_.put_attribute(variable, "coordinates", "steady_time");
     file_.put_attribute(variable, "cell_methods", "steady_time: mean");
+    put_node_attributes(variable);
+    // The scalar steady_time joins the node coordinates.
+    file_.put_attribute(
+        variable, "coordinates",
+        layout_.crs ? "steady_time lat lon mesh1d_node_x mesh1d_node_y" : "steady_time mesh1d_node_x mesh1d_node_y");
     variables.push_back(variable);
   }
   file_.end_definitions();
   file_.put_values(time, std::span<const double>(&end_s, 1));
   file_.put_values(bounds, std::array{start_s, end_s});
-  for (std::size_t k = 0; k < means.size(); ++k)
-    file_.put_values(variables[k],
-                     with_fill_values(std::vector<double>(means[k].values.begin(), means[k].values.end())));
+  for (std::size_t k = 0; k < means.size(); ++k) file_.put_values(variables[k], with_fill_values(means[k].values));
   file_.sync();
 }
 
-void ProfileWriter::write_record(double time_s, const ProfileFields& fields, const VolumeRecord& volumes) {
-  check_record(time_s, fields);
+void ProfileWriter::write_record(double time_s, const ProfileFields& fields, const VolumeRecord& volumes,
+                                 std::span<const std::vector<double>> extra_values) {
+  check_record(time_s, fields, extra_values);
   const std::array<std::size_t, 1> time_start{records_written_};
   const std::array<std::size_t, 1> time_count{1};
   const std::array<std::size_t, 2> start{records_written_, 0};
@@ -304,17 +410,28 @@ void ProfileWriter::write_record(double time_s, const ProfileFields& fields, con
     file_.put_values(bed_variable_, with_fill_values(fields.bed_elevation_m));
     written_bed_elevation_m_ = fields.bed_elevation_m;
   }
-  for (std::size_t k = 0; k < record_fields.size(); ++k) {
-    file_.put_slice(record_variables_[k], start, count, with_fill_values(fields.*record_fields[k].values));
+  for (std::size_t k = 0; k < layout_.fields.size(); ++k) {
+    const RecordField* entry = float_field(layout_.fields[k]);
+    if (entry != nullptr)
+      file_.put_slice(field_variables_[k], start, count, with_fill_values(fields.*entry->values));
+    else
+      file_.put_slice(field_variables_[k], start, count, fields.wet);
   }
-  file_.put_slice(wet_variable_, start, count, fields.wet);
+  for (std::size_t k = 0; k < extra_values.size(); ++k)
+    file_.put_slice(extra_variables_[k], start, count, with_fill_values(extra_values[k]));
   const std::array ledger{volumes.volume, volumes.cumulative_inflow, volumes.cumulative_outflow};
   for (std::size_t k = 0; k < ledger.size(); ++k)
     file_.put_slice(volume_variables_[k], time_start, time_count, std::span<const double>(&ledger[k], 1));
-  file_.sync();  // without it, nothing written survives a killed run (data/DESIGN.md section 6)
-
   ++records_written_;
   last_time_s_ = time_s;
+  // Without a sync nothing written survives a killed run (data/DESIGN.md section 6).
+  if (records_written_ % static_cast<std::size_t>(settings_.sync_every) == 0) file_.sync();
+}
+
+void ProfileWriter::close() {
+  if (!file_.is_open()) return;
+  file_.sync();
+  file_.close();
 }
 
 }  // namespace swesph

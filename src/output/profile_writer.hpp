@@ -1,22 +1,28 @@
-// The profile file: one netCDF-4 file per run holding the fields interpolated onto fixed chainage points,
-// one record per output time (data/DESIGN.md section 6, data/channel_profiles.cdl).
-//   dims:  time (unlimited), chainage (N)
-//   vars:  time(time), chainage(chainage), mesh1d_node_z(chainage),
-//          water_depth, water_surface_elevation, velocity, discharge, wet (time, chainage),
+// The profile file: one netCDF-4 file per run holding the fields interpolated onto fixed chainage points, one
+// record per output time, readable by xarray, GDAL/OGR and QGIS (data/DESIGN.md section 6,
+// data/channel_profiles.cdl). Conventions "CF-1.8 UGRID-1.0".
+//   dims:  time (unlimited), chainage (N nodes), edge (N - 1), two, reach (1), centreline_node (vertices)
+//   mesh:  mesh1d (UGRID 1D topology): mesh1d_node_x / _y (chainage), mesh1d_edge_nodes (edge, two)
+//   place: crs (grid mapping with crs_wkt) and lon / lat (chainage) when the case gives a georeferenced
+//          centreline; the centreline as a CF line geometry (centreline, centreline_x / _y, reach_length)
+//   data:  mesh1d_node_z (chainage): the bed; the chosen fields of water_depth, water_surface_elevation,
+//          velocity, discharge, froude_number, wet (time, chainage), plus any module fields (e.g. concentrations);
 //          water_volume, cumulative_inflow_volume, cumulative_outflow_volume (time): the volume ledger;
 //          steady_water_depth, steady_velocity, steady_discharge (chainage): steady-window means, if steady
-// Every record is followed by nc_sync, so a killed run keeps every record it wrote.
-// The UGRID 1D mesh, the centreline geometry and the crs variable are a later issue: they will be defined in the
-// constructor from new, defaulted Metadata members, so that callers of this interface do not change.
+// Records are flushed (nc_sync) every WriterSettings::sync_every records, so a killed run keeps every flushed one.
 #pragma once
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "output/georeference.hpp"
 #include "output/netcdf_file.hpp"
+#include "output/output_metadata.hpp"
 #include "output/profile_interpolation.hpp"
+#include "scene/scene.hpp"
 
 namespace swesph {
 
@@ -26,24 +32,38 @@ struct VolumeRecord {
   double volume = 0.0, cumulative_inflow = 0.0, cumulative_outflow = 0.0;
 };
 
+// A field a module adds to the profile (a constituent's concentration): float (time, chainage).
+struct ExtraField {
+  std::string name, long_name, units, standard_name;  // standard_name may be empty (CF has none)
+};
+
+// What the file holds and where it lies.
+struct ProfileLayout {
+  std::vector<double> chainage_m;  // output nodes, strictly increasing
+  PlacedPoints nodes;              // node x / y (and lon / lat with a CRS), one per chainage
+  std::optional<CoordinateReferenceSystem> crs;
+  std::vector<double> centreline_x_m, centreline_y_m;  // the centreline's vertices
+  std::vector<ProfileField> fields{ProfileField::WaterDepth,   ProfileField::WaterSurfaceElevation,
+                                   ProfileField::Velocity,     ProfileField::Discharge,
+                                   ProfileField::FroudeNumber, ProfileField::Wet};
+  std::vector<ExtraField> extra_fields;
+
+  // A local straight channel along the chainage (x = chainage, y = 0), every core field, no CRS.
+  static ProfileLayout straight(std::span<const double> chainage_m);
+};
+
 class ProfileWriter {
  public:
-  // Free text, stored as ASCII global attributes (non-ASCII characters become '?').
-  struct Metadata {
-    std::string title;             // empty: a generic title naming the scene
-    std::string source_case_file;  // path of the case file; empty for the embedded default scene
-    std::string scene_name;
-    std::string history;  // empty: one line with the creation time (UTC) and the swesph version
-  };
+  // Creates the file and writes its header. If path exists and overwrite is false, throws OutputError without
+  // touching the file; a layout that does not fit together throws OutputError before the file is created.
+  ProfileWriter(const std::filesystem::path& path, ProfileLayout layout, const OutputMetadata& metadata,
+                const WriterSettings& settings, bool overwrite);
 
-  // Creates the file and writes its header. chainage_m: the output points (m), strictly increasing.
-  // If path exists and overwrite is false, throws OutputError without touching the file.
-  ProfileWriter(const std::filesystem::path& path, std::span<const double> chainage_m, const Metadata& metadata,
-                bool overwrite);
-
-  // Appends one record and syncs it to disk. time_s: seconds since the scene start, strictly increasing.
-  // Every field must have one value per chainage point; NaN values are written as _FillValue.
-  void write_record(double time_s, const ProfileFields& fields, const VolumeRecord& volumes = {});
+  // Appends one record. time_s: seconds since the scene start, strictly increasing. Every chosen field must have
+  // one value per chainage point (unchosen ones may be empty); extra_values one vector per extra field. NaN values
+  // are written as _FillValue.
+  void write_record(double time_s, const ProfileFields& fields, const VolumeRecord& volumes = {},
+                    std::span<const std::vector<double>> extra_values = {});
 
   // The steady profile: means over the run's last steady window [start_s, end_s] of depth, velocity and discharge
   // at every chainage point, written once, as steady_water_depth, steady_velocity, steady_discharge (chainage) with
@@ -53,24 +73,24 @@ class ProfileWriter {
 
   std::size_t records_written() const { return records_written_; }
 
-  // Closes the file and reports a failed close (the destructor closes too, but silently).
-  void close() { file_.close(); }
+  // Flushes and closes the file and reports a failed close (the destructor closes too, but silently).
+  void close();
 
  private:
-  void define_dimensions_and_coordinates(std::span<const double> chainage_m);
+  void define_mesh_and_place();
   void define_field_variables();
-  void define_global_attributes(const Metadata& metadata);
-  void check_record(double time_s, const ProfileFields& fields) const;
+  void put_node_attributes(VariableId variable);  // mesh, location, coordinates, grid_mapping
+  void check_record(double time_s, const ProfileFields& fields, std::span<const std::vector<double>> extra) const;
 
   NetcdfFile file_;
+  ProfileLayout layout_;
+  OutputMetadata metadata_;
+  WriterSettings settings_;
   std::size_t chainage_count_ = 0;
-  DimensionId time_dimension_;
-  DimensionId chainage_dimension_;
-  VariableId time_variable_;
-  VariableId chainage_variable_;
-  VariableId bed_variable_;
-  std::vector<VariableId> record_variables_;  // one per entry of the field table in profile_writer.cpp
-  VariableId wet_variable_;
+  DimensionId time_dimension_, chainage_dimension_;
+  VariableId time_variable_, bed_variable_;
+  std::vector<VariableId> field_variables_;      // one per layout_.fields entry
+  std::vector<VariableId> extra_variables_;      // one per layout_.extra_fields entry
   std::vector<VariableId> volume_variables_;     // water_volume, cumulative_inflow_volume, cumulative_outflow_volume
   std::vector<double> written_bed_elevation_m_;  // the time-independent bed, as written with the first record
   std::size_t records_written_ = 0;

@@ -10,11 +10,14 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <map>
 #include <sstream>
 
+#include "output/georeference.hpp"
+#include "output/sha256.hpp"
 #include "scene/default_case.hpp"  // generated from cases/dam_break_wet_0.1.toml
 #include "scene/parameter_table.hpp"
 #include "scene/time_series.hpp"
@@ -295,8 +298,35 @@ class CaseReader {
 
     if (table_present("steady")) scene.steady = SteadySpec{real("steady.window"), real("steady.tolerance")};
 
-    scene.output.times_s = reals("output.times");
-    scene.output.grid_spacing_m = real("output.grid_spacing");
+    read_output(scene.output);
+    if (table_present("stations")) {
+      StationsSpec stations;
+      const std::vector<std::string> names = texts("stations.names");
+      const std::vector<double> chainages = reals("stations.chainages");
+      if (names.size() != chainages.size()) {
+        fail(where_is("stations.chainages"),
+             fmt::format("stations.chainages has {} values for {} stations.names; allowed: one chainage per name",
+                         chainages.size(), names.size()));
+      }
+      for (std::size_t i = 0; i < names.size(); ++i) {
+        for (std::size_t k = 0; k < i; ++k) {
+          if (names[k] == names[i]) {
+            fail(where_is_element("stations.names", i),
+                 fmt::format("stations.names[{}] = \"{}\" repeats stations.names[{}]; allowed: unique names", i,
+                             names[i], k));
+          }
+        }
+        stations.stations.push_back({names[i], chainages[i]});
+      }
+      stations.interval_s = real("stations.interval");
+      scene.stations = std::move(stations);
+    }
+    if (table_present("envelope")) {
+      scene.envelope = EnvelopeSpec{real("envelope.interval"), real("envelope.arrival_depth")};
+    }
+    if (table_present("centreline")) {
+      scene.centreline = CentrelineSpec{text("centreline.crs"), reals("centreline.x"), reals("centreline.y")};
+    }
 
     check_relations(scene);
     return scene;
@@ -597,6 +627,82 @@ class CaseReader {
     return values;
   }
 
+  // An array of non-empty strings; each one of spec.choices if the table lists any.
+  std::vector<std::string> texts(std::string_view path) {
+    const ParameterSpec& spec = *find_parameter(path);
+    const toml::node* node = given(spec);
+    if (node == nullptr) return {};
+    const std::string where = at_value(path, *node);
+    const toml::array* array = node->as_array();
+    if (array == nullptr) fail_type(where, path, *node, "an array of strings, e.g. [\"a\", \"b\"]");
+    if (array->empty()) fail(where, fmt::format("{} is empty; allowed: at least one string", path));
+    std::vector<std::string> values;
+    for (std::size_t i = 0; i < array->size(); ++i) {
+      const toml::node& element = *array->get(i);
+      const std::string element_where = overrides_.count(std::string(path)) != 0 ? where : at(element.source());
+      const std::string shown = fmt::format("{}[{}]", path, i);
+      if (!element.is_string()) fail_type(element_where, shown, element, "a string");
+      const std::string& value = element.as_string()->get();
+      if (value.empty()) fail(element_where, fmt::format("{} is empty; allowed: a non-empty string", shown));
+      if (!spec.choices.empty() && std::find(spec.choices.begin(), spec.choices.end(), value) == spec.choices.end()) {
+        const auto suggestion = nearest(value, spec.choices);
+        fail(element_where, fmt::format("{} = \"{}\" is not an allowed value; allowed: {}{}", shown, value,
+                                        join_quoted(spec.choices, "\""),
+                                        suggestion ? fmt::format("; did you mean \"{}\"?", *suggestion) : ""));
+      }
+      values.push_back(value);
+    }
+    return values;
+  }
+
+  void read_output(OutputSpec& output) {
+    output.times_s = reals("output.times");
+    output.interval_s = real("output.interval");
+    output.grid_spacing_m = real("output.grid_spacing");
+    if (lookup("output.fields") != nullptr) {
+      output.fields.clear();
+      for (const std::string& name : texts("output.fields")) {
+        const ProfileField field =
+            to_enum<ProfileField>(name, {{"water_depth", ProfileField::WaterDepth},
+                                         {"water_surface_elevation", ProfileField::WaterSurfaceElevation},
+                                         {"velocity", ProfileField::Velocity},
+                                         {"discharge", ProfileField::Discharge},
+                                         {"froude_number", ProfileField::FroudeNumber},
+                                         {"wet", ProfileField::Wet}});
+        if (std::find(output.fields.begin(), output.fields.end(), field) == output.fields.end())
+          output.fields.push_back(field);
+      }
+    }
+    output.start_time = text("output.start_time");
+    if (!is_calendar_time(output.start_time)) {
+      fail(where_is("output.start_time"),
+           fmt::format("output.start_time = \"{}\" is not a calendar time; allowed: \"YYYY-MM-DD\" or "
+                       "\"YYYY-MM-DD hh:mm:ss\" (UTC), e.g. \"2024-05-01 06:00:00\"",
+                       output.start_time));
+    }
+    if (output.start_time.size() == 10) output.start_time += " 00:00:00";
+    output.sync_every = integer("output.sync_every");
+    output.deflate_level = integer("output.deflate_level");
+    output.significant_digits = integer("output.significant_digits");
+    output.particle_interval_s = optional_real("output.particle_interval");
+  }
+
+  // "YYYY-MM-DD" or "YYYY-MM-DD hh:mm:ss" with a plausible month, day, hour, minute and second.
+  static bool is_calendar_time(const std::string& text) {
+    int year = 0, month = 0, day = 0, hour = 0, minute = 0, second = 0;
+    char tail = 0;
+    if (text.size() == 10) {
+      if (std::sscanf(text.c_str(), "%4d-%2d-%2d%c", &year, &month, &day, &tail) != 3) return false;
+    } else if (text.size() == 19) {
+      if (std::sscanf(text.c_str(), "%4d-%2d-%2d %2d:%2d:%2d%c", &year, &month, &day, &hour, &minute, &second, &tail) !=
+          6)
+        return false;
+    } else {
+      return false;
+    }
+    return month >= 1 && month <= 12 && day >= 1 && day <= 31 && hour <= 23 && minute <= 59 && second <= 60;
+  }
+
   // The location of a value that was read successfully (for rules checked after reading).
   [[nodiscard]] std::string where_is(std::string_view path) const {
     const toml::node* node = lookup(path);
@@ -660,11 +766,59 @@ class CaseReader {
                          i, times[i], i - 1, times[i - 1]));
       }
     }
+    if (scene.stations) {
+      for (std::size_t i = 0; i < scene.stations->stations.size(); ++i) {
+        const StationSpec& station = scene.stations->stations[i];
+        if (station.chainage_m > length) {
+          fail(where_is_element("stations.chainages", i),
+               fmt::format("stations.chainages[{}] = {} m (station \"{}\") lies outside the channel; allowed: "
+                           "within [0, {}] m (channel.length = {} m)",
+                           i, station.chainage_m, station.name, length, length));
+        }
+      }
+    }
+    if (scene.centreline) check_centreline(*scene.centreline, length);
     if (scene.output.grid_spacing_m > length) {
       fail(where_is("output.grid_spacing"),
            fmt::format("output.grid_spacing = {} m is longer than the channel; allowed: [0, {}] m "
                        "(channel.length = {} m; 0 = the finest particle spacing)",
                        scene.output.grid_spacing_m, length, length));
+    }
+  }
+
+  // The centreline: as many y as x, no repeated vertex, its length the channel's (chainage is measured along it),
+  // and a projected CRS that PROJ knows.
+  void check_centreline(const CentrelineSpec& centreline, double length) const {
+    if (centreline.x_m.size() != centreline.y_m.size()) {
+      fail(where_is("centreline.y"), fmt::format("centreline.y has {} values for {} in centreline.x; allowed: one y "
+                                                 "per x",
+                                                 centreline.y_m.size(), centreline.x_m.size()));
+    }
+    if (centreline.x_m.size() < 2) {
+      fail(where_is("centreline.x"), "centreline.x has one vertex; allowed: at least two (a polyline)");
+    }
+    double polyline_m = 0.0;
+    for (std::size_t i = 1; i < centreline.x_m.size(); ++i) {
+      const double segment =
+          std::hypot(centreline.x_m[i] - centreline.x_m[i - 1], centreline.y_m[i] - centreline.y_m[i - 1]);
+      if (segment == 0.0) {
+        fail(where_is_element("centreline.x", i),
+             fmt::format("centreline vertex {} repeats vertex {} ({}, {}); allowed: distinct consecutive vertices", i,
+                         i - 1, centreline.x_m[i], centreline.y_m[i]));
+      }
+      polyline_m += segment;
+    }
+    if (std::abs(polyline_m - length) > 1e-3 * length) {
+      fail(where_is("centreline.x"),
+           fmt::format("the centreline is {:.6g} m long but channel.length = {} m; allowed: equal within 0.1 % "
+                       "(chainage is measured along the centreline): move its last vertex or set channel.length = "
+                       "{:.6g}",
+                       polyline_m, length, polyline_m));
+    }
+    try {
+      describe_crs(centreline.crs);
+    } catch (const GeoreferenceError& error) {
+      fail(where_is("centreline.crs"), fmt::format("centreline.crs = \"{}\": {}", centreline.crs, error.what()));
     }
   }
 
@@ -715,6 +869,8 @@ Scene parse_named(std::string_view toml_text, const std::string& source_name, co
   }
   Scene scene = CaseReader(document, source_name, overrides).read();
   scene.source_file = source_file;
+  scene.source_sha256 = sha256_hex(toml_text);
+  scene.overrides = overrides;
   return scene;
 }
 

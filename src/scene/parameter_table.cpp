@@ -162,12 +162,52 @@ std::vector<ParameterSpec> build_parameters() {
       {.path = "steady.tolerance", .kind = K::Real, .unit = "-", .default_number = 1e-3, .range = open_closed(0, 1),
        .description = "steady when window-mean depth and discharge change less than this, relative"},
       // [output]
-      {.path = "output.times", .kind = K::RealList, .unit = "s", .required = true, .range = at_least(0),
+      {.path = "output.times", .kind = K::RealList, .unit = "s", .range = at_least(0),
        .rule = "strictly increasing, at most scene.duration",
-       .description = "times at which profiles are written (the final time is always written)"},
+       .description = "times at which profiles are written (the final time is always written)",
+       .when_absent = "none listed (output.interval, and the final time)"},
+      {.path = "output.interval", .kind = K::Real, .unit = "s", .default_number = 0.0, .range = at_least(0),
+       .description = "a profile record every this many seconds, besides output.times; 0 = none"},
       {.path = "output.grid_spacing", .kind = K::Real, .unit = "m", .default_number = 0.0, .range = at_least(0),
        .rule = "at most channel.length",
        .description = "output grid spacing; 0 = the finest initial particle spacing"},
+      {.path = "output.fields", .kind = K::TextList, .unit = "",
+       .choices = {"water_depth", "water_surface_elevation", "velocity", "discharge", "froude_number", "wet"},
+       .description = "profile fields written (the bed, mesh and ledger always are)",
+       .when_absent = "all of them"},
+      {.path = "output.start_time", .kind = K::Text, .unit = "", .default_text = "1970-01-01 00:00:00",
+       .rule = "YYYY-MM-DD or YYYY-MM-DD hh:mm:ss (UTC)",
+       .description = "calendar time of t = 0: output times are \"seconds since\" it"},
+      {.path = "output.sync_every", .kind = K::Integer, .unit = "-", .default_number = 1, .range = at_least(1),
+       .description = "flush to disk after every this many records (a killed run keeps every flushed record)"},
+      {.path = "output.deflate_level", .kind = K::Integer, .unit = "-", .default_number = 2, .range = closed(0, 9),
+       .description = "zlib deflate level of the field variables (with shuffle); 0 = uncompressed"},
+      {.path = "output.significant_digits", .kind = K::Integer, .unit = "-", .default_number = 0,
+       .range = closed(0, 7),
+       .description = "keep this many significant decimal digits in float fields (smaller files); 0 = all"},
+      {.path = "output.particle_interval", .kind = K::Real, .unit = "s", .range = greater_than(0),
+       .description = "write the raw particles (CF trajectories, <output>_particles.nc) every this many seconds",
+       .when_absent = "no particle file"},
+      // [stations]
+      {.path = "stations.names", .kind = K::TextList, .unit = "", .required = true,
+       .rule = "unique; one per chainage", .description = "gauge names"},
+      {.path = "stations.chainages", .kind = K::RealList, .unit = "m", .required = true, .range = at_least(0),
+       .rule = "within [0, channel.length]", .description = "gauge chainages, one per name"},
+      {.path = "stations.interval", .kind = K::Real, .unit = "s", .required = true, .range = greater_than(0),
+       .description = "time between station records (<output>_stations.nc)"},
+      // [envelope]
+      {.path = "envelope.interval", .kind = K::Real, .unit = "s", .required = true, .range = greater_than(0),
+       .description = "sampling interval of the maxima (<output>_envelope.nc, written at the end)"},
+      {.path = "envelope.arrival_depth", .kind = K::Real, .unit = "m", .default_number = 0.01,
+       .range = greater_than(0), .description = "the front has arrived at a point when its depth first reaches this"},
+      // [centreline]
+      {.path = "centreline.crs", .kind = K::Text, .unit = "", .required = true,
+       .rule = "a projected CRS known to PROJ", .description = "coordinate reference system, e.g. \"EPSG:32633\""},
+      {.path = "centreline.x", .kind = K::RealList, .unit = "m", .required = true,
+       .description = "centreline vertices, easting (chainage 0 at the first vertex)"},
+      {.path = "centreline.y", .kind = K::RealList, .unit = "m", .required = true,
+       .rule = "one per x; polyline length = channel.length within 0.1 %",
+       .description = "centreline vertices, northing"},
   };
   // clang-format on
 }
@@ -189,6 +229,10 @@ std::vector<TableSpec> build_tables() {
       {"friction", false, "frictionless, nothing built", "Manning bed friction"},
       {"steady", false, "run for the whole duration", "stop when the flow is steady"},
       {"output", true, "", "what is written and when"},
+      {"stations", false, "no station file", "gauges: time series at named chainages"},
+      {"envelope", false, "no envelope file", "maximum depth, speed and surface, and front arrival, over the run"},
+      {"centreline", false, "a local straight channel (x = chainage, y = 0), no CRS",
+       "where the channel lies: a polyline in a projected CRS"},
   };
 }
 
@@ -279,6 +323,8 @@ std::string_view kind_name(ValueKind kind) {
       return "a string";
     case ValueKind::RealList:
       return "an array of numbers";
+    case ValueKind::TextList:
+      return "an array of strings";
   }
   return "a value";
 }
@@ -299,6 +345,7 @@ std::string format_default(const ParameterSpec& spec) {
       return spec.default_number == std::floor(spec.default_number) ? fmt::format("{:.1f}", spec.default_number)
                                                                     : number_text(spec.default_number);
     case ValueKind::RealList:
+    case ValueKind::TextList:
       return "[]";
   }
   return "";
@@ -308,6 +355,8 @@ std::string format_allowed(const ParameterSpec& spec) {
   std::string text;
   if (spec.kind == ValueKind::Choice) {
     text = choices_text(spec);
+  } else if (spec.kind == ValueKind::TextList && !spec.choices.empty()) {
+    text = "each " + choices_text(spec);
   } else if (spec.kind != ValueKind::Text && !spec.range.unbounded()) {
     text = spec.kind == ValueKind::RealList ? "each " + spec.range.to_string() : spec.range.to_string();
   }

@@ -13,7 +13,7 @@ namespace swesph {
 
 // What a parameter's TOML value must be. Real accepts TOML integers too (6 means 6.0); Integer does not accept
 // floats (8000.0 particles is a typo more often than not).
-enum class ValueKind { Real, Integer, Text, Choice, RealList };
+enum class ValueKind { Real, Integer, Text, Choice, RealList, TextList };
 
 // An interval with optional, open or closed ends. An absent end is unbounded.
 struct Range {
@@ -47,7 +47,7 @@ struct ParameterSpec {
   double default_number = 0.0;            // Real / Integer defaults
   std::string_view default_text;          // Choice defaults
   Range range;                            // Real / Integer / every RealList element
-  std::vector<std::string_view> choices;  // Choice only, in the order they are listed to users
+  std::vector<std::string_view> choices;  // Choice and TextList (allowed elements; empty: any text), in list order
   std::string_view rule;  // a cross-parameter rule checked after the range, e.g. "strictly inside the channel"
   std::string_view description;
   std::string_view when_absent;  // optional keys with no default: what leaving them out means ("not imposed")

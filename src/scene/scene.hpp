@@ -52,8 +52,8 @@ struct BedSpec {
 struct InitialSpec {
   InitialStateType type = InitialStateType::DamBreak;
   double dam_position_m = 0.0;
-  double upstream_depth_m = 0.0;     // dam break, x < dam
-  double downstream_depth_m = 0.0;   // dam break, x > dam (0 = dry bed)
+  double upstream_depth_m = 0.0;             // dam break, x < dam
+  double downstream_depth_m = 0.0;           // dam break, x > dam (0 = dry bed)
   double upstream_velocity_m_per_s = 0.0;    // dam break (a Riemann problem when not zero)
   double downstream_velocity_m_per_s = 0.0;  // dam break
   double surface_elevation_m = 0.0;          // lake at rest, flat-surface flow
@@ -107,14 +107,49 @@ struct SteadySpec {
   double tolerance = 1e-3;
 };
 
+// The profile fields a case can ask for (the bed, the mesh and the volume ledger are always written).
+enum class ProfileField { WaterDepth, WaterSurfaceElevation, Velocity, Discharge, FroudeNumber, Wet };
+
 struct OutputSpec {
   std::vector<double> times_s;  // record times; the final time is always written
+  double interval_s = 0.0;      // and a record every interval (0: none)
   double grid_spacing_m = 0.0;  // 0 = the finest initial particle spacing
+  std::vector<ProfileField> fields{ProfileField::WaterDepth,   ProfileField::WaterSurfaceElevation,
+                                   ProfileField::Velocity,     ProfileField::Discharge,
+                                   ProfileField::FroudeNumber, ProfileField::Wet};
+  std::string start_time = "1970-01-01 00:00:00";  // UTC calendar time of t = 0 (CF "seconds since")
+  int sync_every = 1;                              // records between flushes to disk
+  int deflate_level = 2;
+  int significant_digits = 0;                 // 0: floats exact
+  std::optional<double> particle_interval_s;  // absent: no particle file
+};
+
+struct StationSpec {  // a gauge
+  std::string name;
+  double chainage_m = 0.0;
+};
+
+struct StationsSpec {
+  std::vector<StationSpec> stations;
+  double interval_s = 0.0;
+};
+
+struct EnvelopeSpec {  // maxima over the run, sampled every interval
+  double interval_s = 0.0;
+  double arrival_depth_m = 0.01;
+};
+
+// The channel on the Earth: a polyline in a projected CRS, chainage measured along it from its first vertex.
+struct CentrelineSpec {
+  std::string crs;  // "EPSG:32633"
+  std::vector<double> x_m, y_m;
 };
 
 struct Scene {
   std::string name;
-  std::string source_file;  // empty for the embedded default
+  std::string source_file;             // empty for the embedded default
+  std::string source_sha256;           // SHA-256 of the case text as read (file bytes, or the embedded default)
+  std::vector<std::string> overrides;  // the --set overrides applied, as typed
   double duration_s = 0.0;
   double gravity_m_per_s2 = 9.81;
   ChannelSpec channel;
@@ -126,6 +161,9 @@ struct Scene {
   std::optional<FrictionSpec> friction;
   std::optional<SteadySpec> steady;  // absent: run for the whole duration
   OutputSpec output;
+  std::optional<StationsSpec> stations;      // absent: no station file
+  std::optional<EnvelopeSpec> envelope;      // absent: no envelope file
+  std::optional<CentrelineSpec> centreline;  // absent: a local straight channel, no CRS
 };
 
 }  // namespace swesph

@@ -62,7 +62,8 @@ TEST_F(CommandLine, RunsTheEmbeddedDefaultSceneAndWritesItsProfile) {
   EXPECT_EQ(outcome.exit_code, 0) << outcome.output;
   EXPECT_NE(outcome.output.find("scene dam_break_wet_0.1: 400 particles"), std::string::npos) << outcome.output;
   EXPECT_NE(outcome.output.find("reference: Stoker"), std::string::npos) << outcome.output;
-  EXPECT_NE(outcome.output.find("(now + out - initial - in)/(initial + in) = 0.00e+00"), std::string::npos) << outcome.output;
+  EXPECT_NE(outcome.output.find("(now + out - initial - in)/(initial + in) = 0.00e+00"), std::string::npos)
+      << outcome.output;
   EXPECT_EQ(records_in(file), 2u);
 }
 

@@ -222,7 +222,7 @@ TEST(CaseFile, RejectsMissingRequiredTable) {
   const std::string text = with("[output]\ntimes = [2.0, 6.0]\n", "");
   const std::string message = error_of(text);
   EXPECT_CONTAINS(message, "case.toml: missing required table [output]");
-  EXPECT_CONTAINS(message, "keys: times, grid_spacing");
+  EXPECT_CONTAINS(message, "keys: times, interval, grid_spacing, fields, start_time");
 }
 
 TEST(CaseFile, RejectsFrictionTableWithoutManningCoefficient) {
@@ -366,6 +366,98 @@ TEST(CaseFile, RejectsParticleSpacingLongerThanAWetReach) {
                   "case.toml:15:9: particles.count = 10 gives an initial particle spacing of 110 m downstream "
                   "of the dam (particles.spacing = \"equal_volume\"), longer than that 100 m reach; allowed: "
                   "particles.count >= 11 for this case");
+}
+
+// ---- output: fields, times, stations, envelope, centreline --------------------------------------------------
+
+// kBase followed by extra tables (line 22 onwards), so the line numbers of the extra text are known.
+std::string with_tables(std::string_view tables) { return std::string(kBase) + std::string(tables); }
+
+TEST(CaseFile, OutputDefaultsWriteEveryFieldAndNoCompanionFiles) {
+  const Scene scene = parse_case(kBase, "case.toml");
+  EXPECT_EQ(scene.output.fields.size(), 6u);
+  EXPECT_EQ(scene.output.start_time, "1970-01-01 00:00:00");
+  EXPECT_EQ(scene.output.sync_every, 1);
+  EXPECT_EQ(scene.output.deflate_level, 2);
+  EXPECT_FALSE(scene.output.particle_interval_s);
+  EXPECT_FALSE(scene.stations);
+  EXPECT_FALSE(scene.envelope);
+  EXPECT_FALSE(scene.centreline);
+}
+
+TEST(CaseFile, ReadsStationsEnvelopeCentrelineAndOutputSettings) {
+  const Scene scene = parse_case(
+      with("times = [2.0, 6.0]",
+           "interval = 0.5\nfields = [\"water_depth\", \"wet\"]\nstart_time = \"2024-05-01\"\nsync_every = 4\n"
+           "significant_digits = 4\nparticle_interval = 2.0") +
+          "[stations]\nnames = [\"a\", \"b\"]\nchainages = [10.0, 150.0]\ninterval = 0.1\n"
+          "[envelope]\ninterval = 0.2\n"
+          "[centreline]\ncrs = \"EPSG:32633\"\nx = [500000.0, 500120.0, 500120.0]\ny = [0.0, 0.0, 80.0]\n",
+      "case.toml");
+  EXPECT_EQ(scene.output.fields, (std::vector<ProfileField>{ProfileField::WaterDepth, ProfileField::Wet}));
+  EXPECT_DOUBLE_EQ(scene.output.interval_s, 0.5);
+  EXPECT_EQ(scene.output.start_time, "2024-05-01 00:00:00");
+  EXPECT_EQ(scene.output.sync_every, 4);
+  EXPECT_EQ(scene.output.significant_digits, 4);
+  EXPECT_DOUBLE_EQ(scene.output.particle_interval_s.value(), 2.0);
+  ASSERT_TRUE(scene.stations);
+  ASSERT_EQ(scene.stations->stations.size(), 2u);
+  EXPECT_EQ(scene.stations->stations[1].name, "b");
+  EXPECT_DOUBLE_EQ(scene.stations->stations[1].chainage_m, 150.0);
+  ASSERT_TRUE(scene.envelope);
+  EXPECT_DOUBLE_EQ(scene.envelope->arrival_depth_m, 0.01);
+  ASSERT_TRUE(scene.centreline);
+  EXPECT_EQ(scene.centreline->crs, "EPSG:32633");
+}
+
+TEST(CaseFile, RejectsUnknownOutputFieldWithSuggestion) {
+  EXPECT_CONTAINS(error_of(with("times = [2.0, 6.0]", "times = [2.0, 6.0]\nfields = [\"water_depht\"]")),
+                  "case.toml:22:11: output.fields[0] = \"water_depht\" is not an allowed value; allowed: "
+                  "\"water_depth\", \"water_surface_elevation\", \"velocity\", \"discharge\", \"froude_number\", "
+                  "\"wet\"; did you mean \"water_depth\"?");
+}
+
+TEST(CaseFile, RejectsStartTimeThatIsNotACalendarTime) {
+  EXPECT_CONTAINS(error_of(with("times = [2.0, 6.0]", "times = [2.0, 6.0]\nstart_time = \"01/05/2024\"")),
+                  "case.toml:22:14: output.start_time = \"01/05/2024\" is not a calendar time; allowed: "
+                  "\"YYYY-MM-DD\" or \"YYYY-MM-DD hh:mm:ss\" (UTC)");
+}
+
+TEST(CaseFile, RejectsStationOutsideTheChannel) {
+  EXPECT_CONTAINS(error_of(with_tables("[stations]\nnames = [\"a\", \"far\"]\nchainages = [10.0, 250.0]\n"
+                                       "interval = 1.0\n")),
+                  "case.toml:24:20: stations.chainages[1] = 250 m (station \"far\") lies outside the channel; "
+                  "allowed: within [0, 200] m");
+}
+
+TEST(CaseFile, RejectsStationNamesAndChainagesOfDifferentLengths) {
+  EXPECT_CONTAINS(
+      error_of(with_tables("[stations]\nnames = [\"a\", \"b\"]\nchainages = [10.0]\ninterval = 1.0\n")),
+      "case.toml:24:13: stations.chainages has 1 values for 2 stations.names; allowed: one chainage per name");
+}
+
+TEST(CaseFile, RejectsRepeatedStationName) {
+  EXPECT_CONTAINS(error_of(with_tables("[stations]\nnames = [\"a\", \"a\"]\nchainages = [1.0, 2.0]\ninterval = 1.0\n")),
+                  "case.toml:23:15: stations.names[1] = \"a\" repeats stations.names[0]; allowed: unique names");
+}
+
+TEST(CaseFile, RejectsCentrelineWhoseLengthIsNotTheChannels) {
+  EXPECT_CONTAINS(
+      error_of(with_tables("[centreline]\ncrs = \"EPSG:32633\"\nx = [0.0, 150.0]\ny = [0.0, 0.0]\n")),
+      "case.toml:24:5: the centreline is 150 m long but channel.length = 200 m; allowed: equal within "
+      "0.1 % (chainage is measured along the centreline): move its last vertex or set channel.length = 150");
+}
+
+TEST(CaseFile, RejectsGeographicCentrelineCrs) {
+  const std::string message =
+      error_of(with_tables("[centreline]\ncrs = \"EPSG:4326\"\nx = [0.0, 200.0]\ny = [0.0, 0.0]\n"));
+  EXPECT_CONTAINS(message, "case.toml:23:7: centreline.crs = \"EPSG:4326\": ");
+  EXPECT_CONTAINS(message, "projected");
+}
+
+TEST(CaseFile, RejectsUnknownCentrelineCrs) {
+  EXPECT_CONTAINS(error_of(with_tables("[centreline]\ncrs = \"EPSG:999999\"\nx = [0.0, 200.0]\ny = [0.0, 0.0]\n")),
+                  "case.toml:23:7: centreline.crs = \"EPSG:999999\": ");
 }
 
 // ---- --set overrides -----------------------------------------------------------------------------------------
@@ -584,7 +676,8 @@ TEST(ParameterTable, EveryParameterIsDescribedAndBelongsToAKnownTable) {
     SCOPED_TRACE(std::string(spec.path));
     EXPECT_NE(find_table(spec.table()), nullptr);
     EXPECT_FALSE(spec.description.empty());
-    const bool textual = spec.kind == ValueKind::Text || spec.kind == ValueKind::Choice;
+    const bool textual =
+        spec.kind == ValueKind::Text || spec.kind == ValueKind::Choice || spec.kind == ValueKind::TextList;
     EXPECT_EQ(spec.unit.empty(), textual) << "numbers carry a unit (\"-\" if dimensionless), strings none";
     if (spec.kind == ValueKind::Choice) {
       EXPECT_FALSE(spec.choices.empty());

@@ -86,8 +86,8 @@ TEST(ProfileInterpolation, DischargeIsUniformWhereEveryParticleCarriesTheSame) {
     particles.velocity_m_per_s[j] = q / depth;
   }
   const std::vector<double> chainage = evenly_spaced(1.0, 9.0, 81);
-  const ProfileFields fields = interpolate_profile(chainage, particles.view(), 1e-3, [](double) { return 0.0; },
-                                                   [&](double) { return width_m; });
+  const ProfileFields fields = interpolate_profile(
+      chainage, particles.view(), 1e-3, [](double) { return 0.0; }, [&](double) { return width_m; });
   double depth_times_velocity_error = 0.0;
   for (std::size_t i = 0; i < chainage.size(); ++i) {
     EXPECT_NEAR(fields.discharge_m3_per_s[i], q, 1e-14 * q) << "chainage " << chainage[i];
@@ -323,13 +323,25 @@ ProfileFields sample_fields(std::size_t record) {
 
 const std::vector<double> sample_times_s{0.0, 0.5, 1.25};
 
-swesph::ProfileWriter::Metadata sample_metadata() {
-  return {"unit test profiles", "/cases/dam_break_dry.toml", "dam_break_dry", ""};
+swesph::OutputMetadata sample_metadata() {
+  swesph::OutputMetadata metadata;
+  metadata.scene_name = "dam_break_dry";
+  metadata.case_file = "/cases/dam_break_dry.toml";
+  return metadata;
+}
+
+// The sample fields' Froude numbers are not written (the field list leaves them out), so the sample records need
+// not carry them.
+swesph::ProfileLayout sample_layout(const std::vector<double>& chainage) {
+  swesph::ProfileLayout layout = swesph::ProfileLayout::straight(chainage);
+  layout.fields = {swesph::ProfileField::WaterDepth, swesph::ProfileField::WaterSurfaceElevation,
+                   swesph::ProfileField::Velocity, swesph::ProfileField::Discharge, swesph::ProfileField::Wet};
+  return layout;
 }
 
 void write_sample_file(const std::filesystem::path& path, std::size_t records) {
   const std::vector<double> chainage = sample_chainage();
-  swesph::ProfileWriter writer(path, chainage, sample_metadata(), /*overwrite=*/false);
+  swesph::ProfileWriter writer(path, sample_layout(chainage), sample_metadata(), {}, /*overwrite=*/false);
   for (std::size_t r = 0; r < records; ++r) writer.write_record(sample_times_s[r], sample_fields(r));
   writer.close();
 }
@@ -408,7 +420,7 @@ TEST_F(ProfileWriter, ReadBackMatchesWrittenValues) {
   const std::filesystem::path path = file("profiles.nc");
   const std::vector<double> chainage = sample_chainage();
   {
-    swesph::ProfileWriter writer(path, chainage, sample_metadata(), false);
+    swesph::ProfileWriter writer(path, sample_layout(chainage), sample_metadata(), {}, false);
     for (std::size_t r = 0; r < 3; ++r) {
       writer.write_record(sample_times_s[r], sample_fields(r));
       EXPECT_EQ(writer.records_written(), r + 1);
@@ -452,7 +464,7 @@ TEST_F(ProfileWriter, RefusesToOverwriteExistingFile) {
   const auto modified = std::filesystem::last_write_time(path);
 
   try {
-    swesph::ProfileWriter writer(path, sample_chainage(), sample_metadata(), /*overwrite=*/false);
+    swesph::ProfileWriter writer(path, sample_layout(sample_chainage()), sample_metadata(), {}, /*overwrite=*/false);
     FAIL() << "an existing file must not be overwritten without overwrite = true";
   } catch (const OutputError& error) {
     const std::string message = error.what();
@@ -468,7 +480,7 @@ TEST_F(ProfileWriter, OverwritesExistingFileWhenAsked) {
   const std::filesystem::path path = file("old.nc");
   std::ofstream(path) << "stale";
   {
-    swesph::ProfileWriter writer(path, sample_chainage(), sample_metadata(), /*overwrite=*/true);
+    swesph::ProfileWriter writer(path, sample_layout(sample_chainage()), sample_metadata(), {}, /*overwrite=*/true);
     writer.write_record(0.0, sample_fields(0));
   }
   const ReadOnlyFile netcdf(path);
@@ -477,7 +489,7 @@ TEST_F(ProfileWriter, OverwritesExistingFileWhenAsked) {
 }
 
 TEST_F(ProfileWriter, RejectsInconsistentRecords) {
-  swesph::ProfileWriter writer(file("profiles.nc"), sample_chainage(), sample_metadata(), false);
+  swesph::ProfileWriter writer(file("profiles.nc"), sample_layout(sample_chainage()), sample_metadata(), {}, false);
   ProfileFields short_record = sample_fields(0);
   short_record.velocity_m_per_s.pop_back();
   EXPECT_THROW(writer.write_record(0.0, short_record), OutputError);
@@ -493,7 +505,7 @@ TEST_F(ProfileWriter, RejectsInconsistentRecords) {
 TEST_F(ProfileWriter, RejectsUnorderedChainageWithoutCreatingAFile) {
   const std::filesystem::path path = file("unordered.nc");
   const std::vector<double> chainage{0.0, 2.0, 1.0};
-  EXPECT_THROW(swesph::ProfileWriter(path, chainage, sample_metadata(), false), OutputError);
+  EXPECT_THROW(swesph::ProfileWriter(path, sample_layout(chainage), sample_metadata(), {}, false), OutputError);
   EXPECT_FALSE(std::filesystem::exists(path));
 }
 
@@ -505,7 +517,7 @@ TEST_F(ProfileWriter, RecordsSurviveWithoutClose) {
     // The child must leave through SIGKILL with the writer still open: no destructor, no nc_close, no atexit.
     try {
       const std::vector<double> chainage = sample_chainage();
-      swesph::ProfileWriter writer(path, chainage, sample_metadata(), false);
+      swesph::ProfileWriter writer(path, sample_layout(chainage), sample_metadata(), {}, false);
       writer.write_record(sample_times_s[0], sample_fields(0));
       writer.write_record(sample_times_s[1], sample_fields(1));
       ::raise(SIGKILL);
@@ -574,8 +586,8 @@ TEST_F(ProfileWriter, HeaderHasStandardNames) {
            "byte wet(time, chainage) ;",
            "wet:flag_values = 0b, 1b ;",
            "wet:flag_meanings = \"dry wet\" ;",
-           ":Conventions = \"CF-1.8\" ;",
-           ":title = \"unit test profiles\" ;",
+           ":Conventions = \"CF-1.8 UGRID-1.0\" ;",
+           ":title = \"swesph 1D SPH shallow-water profiles: dam_break_dry\" ;",
        }) {
     EXPECT_NE(header->find(line), std::string::npos) << "missing: " << line << "\n" << *header;
   }

@@ -12,10 +12,10 @@
 #include <string>
 
 #include "core/simulation.hpp"
-#include "support/scenes.hpp"
 #include "physics/ghost_walls.hpp"
 #include "physics/momentum_equation.hpp"
 #include "physics/wetted_area_summation.hpp"
+#include "support/scenes.hpp"
 
 namespace swesph {
 namespace {

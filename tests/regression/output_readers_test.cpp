@@ -1,0 +1,255 @@
+// The output files as users' tools read them: the real swesph binary writes a georeferenced run
+// (cases/dam_break_river_utm33.toml), then Debian's xarray, ncdump, ogrinfo and netCDF-C read what it wrote, as real
+// processes. Also: a run killed with SIGKILL keeps every synced record, and an existing output (any of a run's
+// files) is never overwritten without --overwrite.
+#include <gtest/gtest.h>
+#include <netcdf.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace {
+
+struct Outcome {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+Outcome shell(const std::string& command) {
+  Outcome outcome;
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  if (pipe == nullptr) return outcome;
+  std::array<char, 4096> buffer{};
+  while (std::fgets(buffer.data(), static_cast<int>(buffer.size()), pipe) != nullptr) outcome.output += buffer.data();
+  const int status = pclose(pipe);
+  outcome.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return outcome;
+}
+
+Outcome swesph(const std::string& arguments) { return shell(std::string(SWESPH_BINARY) + " " + arguments); }
+
+// GCC 12 warns falsely (-Wrestrict) about "'" + string + "'"; appending avoids the pattern.
+std::string quoted(const std::filesystem::path& path) {
+  std::string text = "'";
+  text.append(path.string()).push_back('\'');
+  return text;
+}
+
+std::string read_text(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+const std::filesystem::path kCase = std::filesystem::path(SWESPH_CASES_DIR) / "dam_break_river_utm33.toml";
+
+// One georeferenced run shared by the reader tests (it takes about a second).
+class GeoreferencedRun : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    directory_ = std::filesystem::temp_directory_path() / ("swesph_readers_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(directory_);
+    run_ = swesph("run " + quoted(kCase) + " -o " + quoted(profile()));
+  }
+  static void TearDownTestSuite() { std::filesystem::remove_all(directory_); }
+  static std::filesystem::path profile() { return directory_ / "river.nc"; }
+  static std::filesystem::path companion(const std::string& suffix) { return directory_ / ("river_" + suffix + ".nc"); }
+  void SetUp() override { ASSERT_EQ(run_.exit_code, 0) << run_.output; }
+
+  static inline std::filesystem::path directory_;
+  static inline Outcome run_;
+};
+
+TEST_F(GeoreferencedRun, WritesTheProfileStationEnvelopeAndParticleFiles) {
+  for (const auto& path : {profile(), companion("stations"), companion("envelope"), companion("particles")})
+    EXPECT_TRUE(std::filesystem::is_regular_file(path)) << path;
+  EXPECT_FALSE(std::filesystem::exists(companion("envelope").string() + ".partial"));
+  EXPECT_NE(run_.output.find("reference: Stoker"), std::string::npos) << run_.output;
+}
+
+// xarray opens every file with decode_cf: times decode from output.start_time, sel by chainage and by station
+// works, dry nodes read NaN, every standard name is in the CF table v83 with its canonical units.
+TEST_F(GeoreferencedRun, XarrayReadsEveryOutputAsAUserWould) {
+  const Outcome python = shell(
+      "/usr/bin/python3 " + quoted(std::filesystem::path(SWESPH_TEST_SCRIPTS_DIR) / "check_outputs.py") + " " +
+      quoted(profile()) + " " + quoted(std::filesystem::path(SWESPH_DATA_DIR) / "cf_standard_names_v83_used.csv") +
+      " '2024-05-01 06:00:00'");
+  EXPECT_EQ(python.exit_code, 0) << python.output;
+  EXPECT_NE(python.output.find("ok"), std::string::npos) << python.output;
+}
+
+// GDAL/OGR reads the CF line geometry as a layer with the case's CRS.
+TEST_F(GeoreferencedRun, OgrReadsTheCentrelineWithItsCrs) {
+  const Outcome ogr = shell("ogrinfo -ro -al -so " + quoted(profile()));
+  ASSERT_EQ(ogr.exit_code, 0) << ogr.output;
+  EXPECT_NE(ogr.output.find("Geometry: Line String"), std::string::npos) << ogr.output;
+  EXPECT_NE(ogr.output.find("WGS 84 / UTM zone 33N"), std::string::npos) << ogr.output;
+  EXPECT_NE(ogr.output.find("Feature Count: 1"), std::string::npos) << ogr.output;
+  EXPECT_NE(ogr.output.find("601400"), std::string::npos) << ogr.output;  // the extent's last vertex
+}
+
+// The whole header, as ncdump -h prints it, against the golden copy in tests/regression/golden; the lines that
+// change from run to run (history's timestamp, source's path) are compared by prefix only.
+TEST_F(GeoreferencedRun, HeaderMatchesTheGoldenHeader) {
+  const Outcome ncdump = shell("ncdump -h " + quoted(profile()));
+  ASSERT_EQ(ncdump.exit_code, 0) << ncdump.output;
+  const auto normalise = [](const std::string& text) {
+    std::istringstream in(text);
+    std::string line, result;
+    while (std::getline(in, line)) {
+      if (line.rfind("netcdf ", 0) == 0) continue;  // the file name
+      for (const char* volatile_attribute : {":history = ", ":source = "}) {
+        const auto at = line.find(volatile_attribute);
+        if (at != std::string::npos) line = line.substr(0, at + std::string(volatile_attribute).size()) + "...";
+      }
+      result += line + "\n";
+    }
+    return result;
+  };
+  const std::filesystem::path golden =
+      std::filesystem::path(SWESPH_TEST_SCRIPTS_DIR) / ".." / "regression" / "golden" / "dam_break_river_utm33.cdl";
+  EXPECT_EQ(normalise(ncdump.output), normalise(read_text(golden)))
+      << "regenerate with: swesph run cases/dam_break_river_utm33.toml -o x.nc && ncdump -h x.nc > " << golden;
+}
+
+// The same channel in the British National Grid (EPSG:27700): another projection method (a transverse Mercator
+// on the Airy ellipsoid), other coordinates, lon/lat in England.
+TEST_F(GeoreferencedRun, BritishNationalGridCentrelineIsReadByOgrAndGivesLonLatInEngland) {
+  const std::filesystem::path bng = directory_ / "bng.nc";
+  const Outcome run = swesph("run " + quoted(kCase) + " -o " + quoted(bng) +
+                             " --set 'centreline.crs=\"EPSG:27700\"' --set 'centreline.x=[430000, 430800, 431400]'"
+                             " --set 'centreline.y=[380000, 380600, 381400]' --set scene.duration=1"
+                             " --set output.particle_interval=1");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const Outcome ogr = shell("ogrinfo -ro -al -so " + quoted(bng));
+  EXPECT_NE(ogr.output.find("OSGB36 / British National Grid"), std::string::npos) << ogr.output;
+  const Outcome python = shell(
+      "/usr/bin/python3 -c \"import sys, xarray as xr; ds = xr.open_dataset(sys.argv[1]); "
+      "print(ds.crs.attrs['grid_mapping_name'], float(ds.lon[0]), float(ds.lat[0]))\" " +
+      quoted(bng));
+  ASSERT_EQ(python.exit_code, 0) << python.output;
+  std::istringstream in(python.output);
+  std::string mapping;
+  double lon = 0.0, lat = 0.0;
+  in >> mapping >> lon >> lat;
+  EXPECT_EQ(mapping, "transverse_mercator");
+  // (430000, 380000) lies in the Peak District: about 1.55 W, 53.32 N.
+  EXPECT_NEAR(lon, -1.55, 0.05);
+  EXPECT_NEAR(lat, 53.32, 0.05);
+}
+
+class OutputSafety : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    directory_ =
+        std::filesystem::temp_directory_path() / ("swesph_safety_" + std::to_string(::getpid()) + "_" +
+                                                  ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::create_directories(directory_);
+  }
+  void TearDown() override { std::filesystem::remove_all(directory_); }
+  std::filesystem::path directory_;
+};
+
+std::size_t records_in(const std::filesystem::path& file) {
+  int id = 0;
+  if (nc_open(file.c_str(), NC_NOWRITE, &id) != NC_NOERR) return 0;
+  int time_dimension = 0;
+  std::size_t records = 0;
+  if (nc_inq_dimid(id, "time", &time_dimension) == NC_NOERR) nc_inq_dimlen(id, time_dimension, &records);
+  nc_close(id);
+  return records;
+}
+
+// A real run, killed with SIGKILL midway: netCDF-C and xarray open what it left, and every record in it is whole
+// (times increasing, depths finite and positive, the volume ledger equal to the initial volume).
+TEST_F(OutputSafety, RunKilledWithSigkillLeavesEverySyncedRecordReadable) {
+  const std::filesystem::path file = directory_ / "killed.nc";
+  // HDF5 locks a file its writer holds open; a reader of a live run must opt out (as a user watching a run must:
+  // README, Output).
+  setenv("HDF5_USE_FILE_LOCKING", "FALSE", 1);
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    const std::string output = file.string();
+    if (std::freopen("/dev/null", "w", stdout) == nullptr) _exit(126);
+    // The paper's 8000-particle wet dam break with a record every 0.05 s: some 5 s of work.
+    execl(SWESPH_BINARY, SWESPH_BINARY, "run", "-o", output.c_str(), "--set", "output.interval=0.05", "--set",
+          "output.times=[6.0]", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Wait for a few records, then kill without warning.
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (records_in(file) < 4 && std::chrono::steady_clock::now() < give_up)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_EQ(kill(child, SIGKILL), 0);
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be killed";
+
+  int id = 0;
+  ASSERT_EQ(nc_open(file.c_str(), NC_NOWRITE, &id), NC_NOERR);
+  int time_dimension = 0, chainage_dimension = 0;
+  std::size_t records = 0, points = 0;
+  ASSERT_EQ(nc_inq_dimid(id, "time", &time_dimension), NC_NOERR);
+  ASSERT_EQ(nc_inq_dimid(id, "chainage", &chainage_dimension), NC_NOERR);
+  nc_inq_dimlen(id, time_dimension, &records);
+  nc_inq_dimlen(id, chainage_dimension, &points);
+  ASSERT_GE(records, 4u);
+  ASSERT_LT(records, 121u);  // killed midway: the full run has 121 records
+  std::vector<double> times(records), volume(records);
+  std::vector<float> depth(records * points);
+  int variable = 0;
+  ASSERT_EQ(nc_inq_varid(id, "time", &variable), NC_NOERR);
+  ASSERT_EQ(nc_get_var_double(id, variable, times.data()), NC_NOERR);
+  ASSERT_EQ(nc_inq_varid(id, "water_volume", &variable), NC_NOERR);
+  ASSERT_EQ(nc_get_var_double(id, variable, volume.data()), NC_NOERR);
+  ASSERT_EQ(nc_inq_varid(id, "water_depth", &variable), NC_NOERR);
+  ASSERT_EQ(nc_get_var_float(id, variable, depth.data()), NC_NOERR);
+  nc_close(id);
+  for (std::size_t r = 0; r < records; ++r) {
+    SCOPED_TRACE("record " + std::to_string(r));
+    EXPECT_NEAR(times[r], 0.05 * static_cast<double>(r), 1e-9);
+    EXPECT_NEAR(volume[r], volume[0], 1e-9 * volume[0]);  // closed channel: the volume of every record
+    for (std::size_t k = 0; k < points; ++k) {
+      const float d = depth[r * points + k];
+      // whole, not fill (-9999): positive and below the upstream depth, give or take the summation overshoot
+      ASSERT_TRUE(std::isfinite(d) && d > 0.0f && d < 11.0f) << "point " << k << " depth " << d;
+    }
+  }
+  const Outcome python = shell(
+      "/usr/bin/python3 -c \"import sys, xarray as xr; ds = xr.open_dataset(sys.argv[1]); "
+      "print(ds.sizes['time'], float(ds.water_depth.isel(time=-1).min()))\" " +
+      quoted(file));
+  EXPECT_EQ(python.exit_code, 0) << python.output;
+  EXPECT_EQ(python.output.substr(0, python.output.find(' ')), std::to_string(records)) << python.output;
+}
+
+// Any one of a run's files existing stops the run before anything is written: the user's earlier results stay.
+TEST_F(OutputSafety, AnExistingCompanionFileStopsTheRunBeforeAnythingIsWritten) {
+  const std::filesystem::path profile = directory_ / "river.nc";
+  const std::filesystem::path stations = directory_ / "river_stations.nc";
+  std::ofstream(stations) << "earlier gauges";
+  const Outcome run = swesph("run " + quoted(kCase) + " -o " + quoted(profile) + " --set scene.duration=1");
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find(stations.string()), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("--overwrite"), std::string::npos) << run.output;
+  EXPECT_FALSE(std::filesystem::exists(profile));
+  EXPECT_EQ(read_text(stations), "earlier gauges");
+  EXPECT_EQ(swesph("run " + quoted(kCase) + " -o " + quoted(profile) + " --set scene.duration=1 --overwrite").exit_code,
+            0);
+  EXPECT_EQ(records_in(stations), 2u);  // t = 0 and t = 1 s
+}
+
+}  // namespace
