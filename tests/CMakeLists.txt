@@ -16,6 +16,12 @@ foreach(layer unit verification convergence regression extreme)
         PROPERTIES LABELS ${layer} DISCOVERY_TIMEOUT 60)
       gtest_discover_tests(swesph_${layer}_tests TEST_FILTER "FullCount.*"
         PROPERTIES LABELS verification_full DISCOVERY_TIMEOUT 60)
+    elseif(layer STREQUAL "regression")
+      # Qgis.* needs python3-qgis, which the default set-up does not install: label qgis, run on demand.
+      gtest_discover_tests(swesph_${layer}_tests TEST_FILTER "-Qgis.*"
+        PROPERTIES LABELS ${layer} DISCOVERY_TIMEOUT 60)
+      gtest_discover_tests(swesph_${layer}_tests TEST_FILTER "Qgis.*"
+        PROPERTIES LABELS qgis DISCOVERY_TIMEOUT 60)
     else()
       gtest_discover_tests(swesph_${layer}_tests PROPERTIES LABELS ${layer} DISCOVERY_TIMEOUT 60)
     endif()

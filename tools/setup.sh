@@ -34,6 +34,6 @@ cmake --build build -j"$(nproc)"
 if [[ "$mode" == run ]]; then
   build/src/swesph run -o build/dam_break_wet_0.1.nc --overwrite
 else
-  # Long studies (label verification_full) and benchmarks are run on demand, not here.
-  cd build && ctest --output-on-failure -j"$(nproc)" -LE "verification_full|benchmark"
+  # Long studies (label verification_full), benchmarks and the optional QGIS check run on demand, not here.
+  cd build && ctest --output-on-failure -j"$(nproc)" -LE "verification_full|benchmark|qgis"
 fi

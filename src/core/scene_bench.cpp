@@ -29,8 +29,8 @@ std::string bench_cases(const std::vector<std::filesystem::path>& cases, const B
   std::string table = fmt::format("machine: {}; median of {} runs\n\n", machine_description(), options.runs);
   table +=
       "| case | particles | steps | wall time (s) | particle-steps/s | paper L2 depth at particles (grid) | shock / "
-      "front error (m) | volume imbalance |\n";
-  table += "|---|---|---|---|---|---|---|---|\n";
+      "front error (m) | volume imbalance | profile file (kB per record) |\n";
+  table += "|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& path : cases) {
     const Scene scene = load_case(path, options.overrides);
     std::vector<double> wall;
@@ -59,12 +59,15 @@ std::string bench_cases(const std::vector<std::filesystem::path>& cases, const B
       norms = fmt::format("surface change {:.1e} m, max \\|u\\| {:.1e} m/s", last.max_surface_change_m,
                           last.max_speed_m_per_s);
     const auto particle_steps = static_cast<double>(last.particle_steps);
+    // The whole file (header, mesh and coordinates included) over its records: what a run costs on disk per record.
+    const double kilobytes_per_record = static_cast<double>(std::filesystem::file_size(last.outputs.profile)) / 1000.0 /
+                                        static_cast<double>(std::max<std::size_t>(1, last.records.size()));
     const std::string particles = last.final_particles == last.initial_particles
                                       ? fmt::format("{}", last.initial_particles)
                                       : fmt::format("{} ({} at the end)", last.initial_particles, last.final_particles);
-    table += fmt::format("| {} | {} | {} | {:.3f} | {:.3g} | {} | {} | {:.1e} |\n", scene.name, particles, last.steps,
-                         median, particle_steps / median, norms.empty() ? "-" : norms,
-                         positions.empty() ? "-" : positions, last.relative_volume_imbalance);
+    table += fmt::format("| {} | {} | {} | {:.3f} | {:.3g} | {} | {} | {:.1e} | {:.1f} |\n", scene.name, particles,
+                         last.steps, median, particle_steps / median, norms.empty() ? "-" : norms,
+                         positions.empty() ? "-" : positions, last.relative_volume_imbalance, kilobytes_per_record);
   }
   return table;
 }

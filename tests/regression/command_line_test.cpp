@@ -2,63 +2,32 @@
 // files. Exit codes: 0 success, 2 bad input (nothing written or overwritten), 3 a run that went unstable (the
 // records before it kept, readable by netCDF-C).
 #include <gtest/gtest.h>
-#include <netcdf.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
+#include "support/netcdf_read_back.hpp"
+#include "support/process.hpp"
+#include "support/scratch_directory_test.hpp"
+
 namespace {
 
-struct Outcome {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
+using swesph::testing::CommandOutcome;
+using swesph::testing::records_in;
 
-Outcome run(const std::string& arguments) {
-  const std::string command = std::string(SWESPH_BINARY) + " " + arguments + " 2>&1";
-  Outcome outcome;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return outcome;
-  std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), static_cast<int>(buffer.size()), pipe) != nullptr) outcome.output += buffer.data();
-  const int status = pclose(pipe);
-  outcome.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return outcome;
+CommandOutcome run(const std::string& arguments) {
+  return swesph::testing::run_command(std::string(SWESPH_BINARY) + " " + arguments);
 }
 
-std::size_t records_in(const std::filesystem::path& file) {
-  int id = 0;
-  if (nc_open(file.c_str(), NC_NOWRITE, &id) != NC_NOERR) return 0;
-  int time_dimension = 0;
-  std::size_t records = 0;
-  if (nc_inq_dimid(id, "time", &time_dimension) == NC_NOERR) nc_inq_dimlen(id, time_dimension, &records);
-  nc_close(id);
-  return records;
-}
-
-class CommandLine : public ::testing::Test {
- protected:
-  void SetUp() override {
-    directory_ =
-        std::filesystem::temp_directory_path() / ("swesph_cli_" + std::to_string(::getpid()) + "_" +
-                                                  ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::create_directories(directory_);
-  }
-  void TearDown() override { std::filesystem::remove_all(directory_); }
-  std::filesystem::path directory_;
-};
+class CommandLine : public swesph::testing::ScratchDirectoryTest {};
 
 // A small, fast version of the embedded default scene.
 const std::string kSmallDefault = "--set particles.count=400 --set scene.duration=0.5 --set 'output.times=[0.25, 0.5]'";
 
 TEST_F(CommandLine, RunsTheEmbeddedDefaultSceneAndWritesItsProfile) {
-  const auto file = directory_ / "default.nc";
-  const Outcome outcome = run("run " + kSmallDefault + " -o " + file.string());
+  const auto file = output_dir_ / "default.nc";
+  const CommandOutcome outcome = run("run " + kSmallDefault + " -o " + file.string());
   EXPECT_EQ(outcome.exit_code, 0) << outcome.output;
   EXPECT_NE(outcome.output.find("scene dam_break_wet_0.1: 400 particles"), std::string::npos) << outcome.output;
   EXPECT_NE(outcome.output.find("reference: Stoker"), std::string::npos) << outcome.output;
@@ -68,9 +37,9 @@ TEST_F(CommandLine, RunsTheEmbeddedDefaultSceneAndWritesItsProfile) {
 }
 
 TEST_F(CommandLine, RefusesToOverwriteAnExistingOutput) {
-  const auto file = directory_ / "kept.nc";
+  const auto file = output_dir_ / "kept.nc";
   std::ofstream(file) << "precious";
-  const Outcome outcome = run("run " + kSmallDefault + " -o " + file.string());
+  const CommandOutcome outcome = run("run " + kSmallDefault + " -o " + file.string());
   EXPECT_EQ(outcome.exit_code, 2) << outcome.output;
   EXPECT_NE(outcome.output.find("--overwrite"), std::string::npos) << outcome.output;
   std::ifstream in(file);
@@ -82,26 +51,26 @@ TEST_F(CommandLine, RefusesToOverwriteAnExistingOutput) {
 }
 
 TEST_F(CommandLine, BadCaseFileExitsWithCodeTwoNamingLineAndKey) {
-  const auto bad = directory_ / "bad.toml";
+  const auto bad = output_dir_ / "bad.toml";
   std::ofstream(bad) << "[scene]\nname = \"bad\"\nduration = 1.0\n[channel]\nlength = 10.0\n[initial]\ntype = "
                         "\"dam_break\"\ndam_position = 5.0\nupstream_depth = 1.0\ndownstream_depth = 0.1\n"
                         "[particles]\ncout = 100\n[output]\ntimes = [1.0]\n";
-  const std::string output = (directory_ / "x.nc").string();
+  const std::string output = (output_dir_ / "x.nc").string();
   for (const std::string& command : {"check " + bad.string(), "run " + bad.string() + " -o " + output}) {
     SCOPED_TRACE(command);
-    const Outcome outcome = run(command);
+    const CommandOutcome outcome = run(command);
     EXPECT_EQ(outcome.exit_code, 2) << outcome.output;
     EXPECT_NE(outcome.output.find("bad.toml:12:1: unknown key 'particles.cout'; did you mean 'particles.count'?"),
               std::string::npos)
         << outcome.output;
-    EXPECT_FALSE(std::filesystem::exists(directory_ / "x.nc"));
+    EXPECT_FALSE(std::filesystem::exists(output_dir_ / "x.nc"));
   }
 }
 
 TEST_F(CommandLine, CheckAcceptsEveryShippedCase) {
   for (const auto& entry : std::filesystem::directory_iterator(SWESPH_CASES_DIR)) {
     if (entry.path().extension() != ".toml") continue;
-    const Outcome outcome = run("check " + entry.path().string());
+    const CommandOutcome outcome = run("check " + entry.path().string());
     EXPECT_EQ(outcome.exit_code, 0) << outcome.output;
     EXPECT_NE(outcome.output.find(": valid"), std::string::npos) << outcome.output;
   }
@@ -110,8 +79,8 @@ TEST_F(CommandLine, CheckAcceptsEveryShippedCase) {
 // A violent dam break (ratio 1e-3) with CFL 1 and no artificial viscosity blows up after about 0.1 s: the run
 // must stop with a diagnosis naming time and particle, exit 3, and keep the record written at 0.05 s.
 TEST_F(CommandLine, UnstableRunExitsWithDiagnosisAndKeepsEarlierRecords) {
-  const auto file = directory_ / "unstable.nc";
-  const Outcome outcome =
+  const auto file = output_dir_ / "unstable.nc";
+  const CommandOutcome outcome =
       run("run --set channel.length=10.0 --set initial.dam_position=5.0 --set initial.upstream_depth=1.0 "
           "--set initial.downstream_depth=0.001 --set particles.count=200 --set particles.spacing=uniform "
           "--set numerics.cfl=1.0 --set viscosity.alpha=0.0 --set scene.duration=2.0 --set 'output.times=[0.05, 2.0]' "
@@ -124,10 +93,10 @@ TEST_F(CommandLine, UnstableRunExitsWithDiagnosisAndKeepsEarlierRecords) {
 }
 
 TEST_F(CommandLine, HelpDescribesEverySubcommand) {
-  const Outcome outcome = run("--help");
+  const CommandOutcome outcome = run("--help");
   EXPECT_EQ(outcome.exit_code, 0);
   for (const char* word : {"run", "check", "bench"}) EXPECT_NE(outcome.output.find(word), std::string::npos) << word;
-  const Outcome run_help = run("run --help");
+  const CommandOutcome run_help = run("run --help");
   EXPECT_EQ(run_help.exit_code, 0);
   for (const char* option : {"--output", "--set", "--overwrite"})
     EXPECT_NE(run_help.output.find(option), std::string::npos) << option;

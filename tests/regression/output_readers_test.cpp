@@ -8,7 +8,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -19,31 +18,19 @@
 #include <thread>
 #include <vector>
 
+#include "support/netcdf_read_back.hpp"
+#include "support/process.hpp"
+#include "support/scratch_directory_test.hpp"
+
 namespace {
 
-struct Outcome {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
+using swesph::testing::CommandOutcome;
+using swesph::testing::quoted;
+using swesph::testing::records_in;
+using swesph::testing::run_command;
 
-Outcome shell(const std::string& command) {
-  Outcome outcome;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return outcome;
-  std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), static_cast<int>(buffer.size()), pipe) != nullptr) outcome.output += buffer.data();
-  const int status = pclose(pipe);
-  outcome.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return outcome;
-}
-
-Outcome swesph(const std::string& arguments) { return shell(std::string(SWESPH_BINARY) + " " + arguments); }
-
-// GCC 12 warns falsely (-Wrestrict) about "'" + string + "'"; appending avoids the pattern.
-std::string quoted(const std::filesystem::path& path) {
-  std::string text = "'";
-  text.append(path.string()).push_back('\'');
-  return text;
+CommandOutcome swesph(const std::string& arguments) {
+  return run_command(std::string(SWESPH_BINARY) + " " + arguments);
 }
 
 std::string read_text(const std::filesystem::path& path) {
@@ -69,7 +56,7 @@ class GeoreferencedRun : public ::testing::Test {
   void SetUp() override { ASSERT_EQ(run_.exit_code, 0) << run_.output; }
 
   static inline std::filesystem::path directory_;
-  static inline Outcome run_;
+  static inline CommandOutcome run_;
 };
 
 TEST_F(GeoreferencedRun, WritesTheProfileStationEnvelopeAndParticleFiles) {
@@ -82,7 +69,7 @@ TEST_F(GeoreferencedRun, WritesTheProfileStationEnvelopeAndParticleFiles) {
 // xarray opens every file with decode_cf: times decode from output.start_time, sel by chainage and by station
 // works, dry nodes read NaN, every standard name is in the CF table v83 with its canonical units.
 TEST_F(GeoreferencedRun, XarrayReadsEveryOutputAsAUserWould) {
-  const Outcome python = shell(
+  const CommandOutcome python = run_command(
       "/usr/bin/python3 " + quoted(std::filesystem::path(SWESPH_TEST_SCRIPTS_DIR) / "check_outputs.py") + " " +
       quoted(profile()) + " " + quoted(std::filesystem::path(SWESPH_DATA_DIR) / "cf_standard_names_v83_used.csv") +
       " '2024-05-01 06:00:00'");
@@ -92,7 +79,7 @@ TEST_F(GeoreferencedRun, XarrayReadsEveryOutputAsAUserWould) {
 
 // GDAL/OGR reads the CF line geometry as a layer with the case's CRS.
 TEST_F(GeoreferencedRun, OgrReadsTheCentrelineWithItsCrs) {
-  const Outcome ogr = shell("ogrinfo -ro -al -so " + quoted(profile()));
+  const CommandOutcome ogr = run_command("ogrinfo -ro -al -so " + quoted(profile()));
   ASSERT_EQ(ogr.exit_code, 0) << ogr.output;
   EXPECT_NE(ogr.output.find("Geometry: Line String"), std::string::npos) << ogr.output;
   EXPECT_NE(ogr.output.find("WGS 84 / UTM zone 33N"), std::string::npos) << ogr.output;
@@ -103,7 +90,7 @@ TEST_F(GeoreferencedRun, OgrReadsTheCentrelineWithItsCrs) {
 // The whole header, as ncdump -h prints it, against the golden copy in tests/regression/golden; the lines that
 // change from run to run (history's timestamp, source's path) are compared by prefix only.
 TEST_F(GeoreferencedRun, HeaderMatchesTheGoldenHeader) {
-  const Outcome ncdump = shell("ncdump -h " + quoted(profile()));
+  const CommandOutcome ncdump = run_command("ncdump -h " + quoted(profile()));
   ASSERT_EQ(ncdump.exit_code, 0) << ncdump.output;
   const auto normalise = [](const std::string& text) {
     std::istringstream in(text);
@@ -128,14 +115,15 @@ TEST_F(GeoreferencedRun, HeaderMatchesTheGoldenHeader) {
 // on the Airy ellipsoid), other coordinates, lon/lat in England.
 TEST_F(GeoreferencedRun, BritishNationalGridCentrelineIsReadByOgrAndGivesLonLatInEngland) {
   const std::filesystem::path bng = directory_ / "bng.nc";
-  const Outcome run = swesph("run " + quoted(kCase) + " -o " + quoted(bng) +
-                             " --set 'centreline.crs=\"EPSG:27700\"' --set 'centreline.x=[430000, 430800, 431400]'"
-                             " --set 'centreline.y=[380000, 380600, 381400]' --set scene.duration=1"
-                             " --set output.particle_interval=1");
+  const CommandOutcome run =
+      swesph("run " + quoted(kCase) + " -o " + quoted(bng) +
+             " --set 'centreline.crs=\"EPSG:27700\"' --set 'centreline.x=[430000, 430800, 431400]'"
+             " --set 'centreline.y=[380000, 380600, 381400]' --set scene.duration=1"
+             " --set output.particle_interval=1");
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  const Outcome ogr = shell("ogrinfo -ro -al -so " + quoted(bng));
+  const CommandOutcome ogr = run_command("ogrinfo -ro -al -so " + quoted(bng));
   EXPECT_NE(ogr.output.find("OSGB36 / British National Grid"), std::string::npos) << ogr.output;
-  const Outcome python = shell(
+  const CommandOutcome python = run_command(
       "/usr/bin/python3 -c \"import sys, xarray as xr; ds = xr.open_dataset(sys.argv[1]); "
       "print(ds.crs.attrs['grid_mapping_name'], float(ds.lon[0]), float(ds.lat[0]))\" " +
       quoted(bng));
@@ -150,32 +138,62 @@ TEST_F(GeoreferencedRun, BritishNationalGridCentrelineIsReadByOgrAndGivesLonLatI
   EXPECT_NEAR(lat, 53.32, 0.05);
 }
 
-class OutputSafety : public ::testing::Test {
- protected:
-  void SetUp() override {
-    directory_ =
-        std::filesystem::temp_directory_path() / ("swesph_safety_" + std::to_string(::getpid()) + "_" +
-                                                  ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::create_directories(directory_);
-  }
-  void TearDown() override { std::filesystem::remove_all(directory_); }
-  std::filesystem::path directory_;
-};
+// Headless QGIS loads the profile file through MDAL as a user's "Add Mesh Layer" does: 401 vertices, 400 edges, the
+// case's CRS, the fields as dataset groups with one dataset per record. Optional (CTest label qgis): needs
+// python3-qgis, which the default set-up does not install.
+class Qgis : public GeoreferencedRun {};
 
-std::size_t records_in(const std::filesystem::path& file) {
-  int id = 0;
-  if (nc_open(file.c_str(), NC_NOWRITE, &id) != NC_NOERR) return 0;
-  int time_dimension = 0;
-  std::size_t records = 0;
-  if (nc_inq_dimid(id, "time", &time_dimension) == NC_NOERR) nc_inq_dimlen(id, time_dimension, &records);
-  nc_close(id);
-  return records;
+TEST_F(Qgis, LoadsTheProfileAsAMeshWithItsCrsAndFieldsOverTime) {
+  if (run_command("/usr/bin/python3 -c 'import qgis.core'").exit_code != 0)
+    FAIL() << "python3-qgis is not installed: apt-get install python3-qgis, then ctest -L qgis";
+  const CommandOutcome qgis =
+      run_command("/usr/bin/python3 " + quoted(std::filesystem::path(SWESPH_TEST_SCRIPTS_DIR) / "check_qgis.py") + " " +
+                  quoted(profile()) + " 32633 401 7");
+  EXPECT_EQ(qgis.exit_code, 0) << qgis.output;
+  EXPECT_NE(qgis.output.find("ok"), std::string::npos) << qgis.output;
 }
+
+// A dry bed (cases/dam_break_dry.toml, t = 0.5 s, front near 4.9 m): ahead of the front xarray reads depth 0, the
+// wet flag 0 and NaN for surface, velocity and discharge, on the profile and at a gauge there.
+class DryBedRun : public swesph::testing::ScratchDirectoryTest {};
+
+TEST_F(DryBedRun, XarrayReadsDryNodesAndDryGaugesAsNaN) {
+  const std::filesystem::path file = output_dir_ / "dry.nc";
+  const CommandOutcome run =
+      swesph("run " + quoted(std::filesystem::path(SWESPH_CASES_DIR) / "dam_break_dry.toml") + " -o " + quoted(file) +
+             " --set scene.duration=0.5 --set 'output.times=[0.5]'"
+             " --set 'stations.names=[\"wet_gauge\", \"dry_gauge\"]'"
+             " --set 'stations.chainages=[2.0, 6.0]' --set stations.interval=0.1");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const std::filesystem::path script = output_dir_ / "dry.py";
+  std::ofstream(script) << R"(import sys
+import numpy as np
+import xarray as xr
+with xr.open_dataset(sys.argv[1]) as ds:
+    last = ds.isel(time=-1)
+    dry, wet = last.sel(chainage=6.0, method="nearest"), last.sel(chainage=2.0, method="nearest")
+    assert float(dry.water_depth) == 0.0 and int(dry.wet) == 0, (float(dry.water_depth), int(dry.wet))
+    for name in ("water_surface_elevation", "velocity", "discharge", "froude_number"):
+        assert np.isnan(float(dry[name])), (name, float(dry[name]))
+        assert not np.isnan(float(wet[name])), name
+with xr.open_dataset(sys.argv[2]) as st:
+    names = [str(n) for n in st.station_name.values]
+    gauge = st.isel(station=names.index("dry_gauge"), time=-1)
+    assert float(gauge.water_depth) == 0.0 and np.isnan(float(gauge.velocity)), gauge
+    assert not np.isnan(float(st.isel(station=names.index("wet_gauge"), time=-1).velocity))
+print("ok")
+)";
+  const CommandOutcome python = run_command("/usr/bin/python3 " + quoted(script) + " " + quoted(file) + " " +
+                                            quoted(output_dir_ / "dry_stations.nc"));
+  EXPECT_EQ(python.exit_code, 0) << python.output;
+}
+
+class OutputSafety : public swesph::testing::ScratchDirectoryTest {};
 
 // A real run, killed with SIGKILL midway: netCDF-C and xarray open what it left, and every record in it is whole
 // (times increasing, depths finite and positive, the volume ledger equal to the initial volume).
 TEST_F(OutputSafety, RunKilledWithSigkillLeavesEverySyncedRecordReadable) {
-  const std::filesystem::path file = directory_ / "killed.nc";
+  const std::filesystem::path file = output_dir_ / "killed.nc";
   // HDF5 locks a file its writer holds open; a reader of a live run must opt out (as a user watching a run must:
   // README, Output).
   setenv("HDF5_USE_FILE_LOCKING", "FALSE", 1);
@@ -228,7 +246,7 @@ TEST_F(OutputSafety, RunKilledWithSigkillLeavesEverySyncedRecordReadable) {
       ASSERT_TRUE(std::isfinite(d) && d > 0.0f && d < 11.0f) << "point " << k << " depth " << d;
     }
   }
-  const Outcome python = shell(
+  const CommandOutcome python = run_command(
       "/usr/bin/python3 -c \"import sys, xarray as xr; ds = xr.open_dataset(sys.argv[1]); "
       "print(ds.sizes['time'], float(ds.water_depth.isel(time=-1).min()))\" " +
       quoted(file));
@@ -238,10 +256,10 @@ TEST_F(OutputSafety, RunKilledWithSigkillLeavesEverySyncedRecordReadable) {
 
 // Any one of a run's files existing stops the run before anything is written: the user's earlier results stay.
 TEST_F(OutputSafety, AnExistingCompanionFileStopsTheRunBeforeAnythingIsWritten) {
-  const std::filesystem::path profile = directory_ / "river.nc";
-  const std::filesystem::path stations = directory_ / "river_stations.nc";
+  const std::filesystem::path profile = output_dir_ / "river.nc";
+  const std::filesystem::path stations = output_dir_ / "river_stations.nc";
   std::ofstream(stations) << "earlier gauges";
-  const Outcome run = swesph("run " + quoted(kCase) + " -o " + quoted(profile) + " --set scene.duration=1");
+  const CommandOutcome run = swesph("run " + quoted(kCase) + " -o " + quoted(profile) + " --set scene.duration=1");
   EXPECT_EQ(run.exit_code, 2) << run.output;
   EXPECT_NE(run.output.find(stations.string()), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("--overwrite"), std::string::npos) << run.output;

@@ -5,12 +5,9 @@
 
 #include <gtest/gtest.h>
 #include <netcdf.h>
-#include <sys/wait.h>
 
 #include <array>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -19,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "support/netcdf_read_back.hpp"
+#include "support/process.hpp"
 #include "support/scratch_directory_test.hpp"
 
 namespace {
@@ -27,6 +26,7 @@ using swesph::FloodEnvelope;
 using swesph::OutputError;
 using swesph::ProfileFields;
 using swesph::Station;
+using swesph::testing::quoted;
 
 class EnvelopeFile : public swesph::testing::ScratchDirectoryTest {};
 
@@ -148,26 +148,6 @@ std::string read_whole_file(const std::filesystem::path& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-std::vector<double> read_doubles(int ncid, const char* name, std::size_t count) {
-  std::vector<double> values(count);
-  int variable = -1;
-  EXPECT_EQ(nc_inq_varid(ncid, name, &variable), NC_NOERR) << name;
-  EXPECT_EQ(nc_get_var_double(ncid, variable, values.data()), NC_NOERR) << name;
-  return values;
-}
-
-std::string read_text_attribute(int ncid, const char* variable_name, const char* name) {
-  int variable = NC_GLOBAL;
-  if (variable_name != nullptr) {
-    EXPECT_EQ(nc_inq_varid(ncid, variable_name, &variable), NC_NOERR) << variable_name;
-  }
-  std::size_t length = 0;
-  if (nc_inq_attlen(ncid, variable, name, &length) != NC_NOERR) return "(absent)";
-  std::string text(length, '\0');
-  EXPECT_EQ(nc_get_att_text(ncid, variable, name, text.data()), NC_NOERR);
-  return text;
-}
-
 TEST_F(EnvelopeFile, WrittenWholeByRenameAndRefusesToOverwrite) {
   const std::filesystem::path path = output_dir_ / "envelope.nc";
   std::filesystem::path partial = path;
@@ -178,23 +158,23 @@ TEST_F(EnvelopeFile, WrittenWholeByRenameAndRefusesToOverwrite) {
   EXPECT_FALSE(std::filesystem::exists(partial));
   ASSERT_TRUE(std::filesystem::exists(path));
 
-  int ncid = -1;
-  ASSERT_EQ(nc_open(path.c_str(), NC_NOWRITE, &ncid), NC_NOERR);
+  swesph::testing::ReadOnlyNetcdfFile netcdf(path);
+  ASSERT_EQ(netcdf.status, NC_NOERR) << nc_strerror(netcdf.status);
   // Floats read back as the float nearest each maximum; times are double and exact; fill where there is no value.
-  const std::vector<double> max_depth = read_doubles(ncid, "max_water_depth", 3);
+  const std::vector<double> max_depth = netcdf.values<double>("max_water_depth", 3);
   EXPECT_EQ(max_depth, (std::vector<double>{static_cast<float>(0.5), static_cast<float>(0.4), 0.0}));
-  EXPECT_EQ(read_doubles(ncid, "time_of_max_water_depth", 3), (std::vector<double>{10.0, 20.0, -9999.0}));
-  EXPECT_EQ(read_doubles(ncid, "arrival_time", 3), (std::vector<double>{10.0, 20.0, -9999.0}));
-  EXPECT_EQ(read_doubles(ncid, "max_speed", 3),
+  EXPECT_EQ(netcdf.values<double>("time_of_max_water_depth", 3), (std::vector<double>{10.0, 20.0, -9999.0}));
+  EXPECT_EQ(netcdf.values<double>("arrival_time", 3), (std::vector<double>{10.0, 20.0, -9999.0}));
+  EXPECT_EQ(netcdf.values<double>("max_speed", 3),
             (std::vector<double>{static_cast<float>(1.2), static_cast<float>(1.1), -9999.0}));
-  EXPECT_EQ(read_doubles(ncid, "station_arrival_time", 2), (std::vector<double>{10.0, -9999.0}));
-  EXPECT_EQ(read_doubles(ncid, "time_bounds", 2), (std::vector<double>{0.0, 20.0}));
-  EXPECT_EQ(read_text_attribute(ncid, nullptr, "Conventions"), "CF-1.8");
-  EXPECT_EQ(read_text_attribute(ncid, nullptr, "featureType"), "(absent)");
-  EXPECT_EQ(read_text_attribute(ncid, "max_water_depth", "cell_methods"), "time: maximum");
-  EXPECT_EQ(read_text_attribute(ncid, "arrival_time", "units"), "seconds since 2021-07-14 00:00:00");
-  EXPECT_NE(read_text_attribute(ncid, "arrival_time", "comment").find("0.05 m"), std::string::npos);
-  ASSERT_EQ(nc_close(ncid), NC_NOERR);
+  EXPECT_EQ(netcdf.values<double>("station_arrival_time", 2), (std::vector<double>{10.0, -9999.0}));
+  EXPECT_EQ(netcdf.values<double>("time_bounds", 2), (std::vector<double>{0.0, 20.0}));
+  EXPECT_EQ(netcdf.text_attribute(nullptr, "Conventions"), "CF-1.8");
+  EXPECT_EQ(netcdf.text_attribute(nullptr, "featureType"), "(absent)");
+  EXPECT_EQ(netcdf.text_attribute("max_water_depth", "cell_methods"), "time: maximum");
+  EXPECT_EQ(netcdf.text_attribute("arrival_time", "units"), "seconds since 2021-07-14 00:00:00");
+  EXPECT_NE(netcdf.text_attribute("arrival_time", "comment").find("0.05 m"), std::string::npos);
+  ASSERT_EQ(netcdf.close(), NC_NOERR);
 
   const std::string written = read_whole_file(path);
   const auto modified = std::filesystem::last_write_time(path);
@@ -248,8 +228,7 @@ TEST_F(EnvelopeFile, FailedWriteLeavesNothingBehind) {
 }
 
 TEST_F(EnvelopeFile, XarrayDecodesArrivalTimesAndSelectsAStation) {
-  if (std::system("/usr/bin/python3 -c 'import xarray, netCDF4' > /dev/null 2>&1") != 0)
-    GTEST_SKIP() << "/usr/bin/python3 lacks xarray or netCDF4";
+  if (!swesph::testing::python_has_xarray()) GTEST_SKIP() << "/usr/bin/python3 lacks xarray or netCDF4";
   const std::filesystem::path path = output_dir_ / "envelope.nc";
   write_sample_envelope(path, false);
   const std::filesystem::path script = output_dir_ / "check_envelope.py";
@@ -277,16 +256,10 @@ with xr.open_dataset(sys.argv[1]) as ds:
     assert abs(weir.station_max_speed.item() - 1.1) < 1e-6 and weir.station_chainage.item() == 2.5
 print("ok")
 )";
-  const std::string command = "/usr/bin/python3 '" + script.string() + "' '" + path.string() + "' 2>&1";
-  FILE* pipe = ::popen(command.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  std::string output;
-  char buffer[4096];
-  std::size_t read = 0;
-  while ((read = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) output.append(buffer, read);
-  const int status = ::pclose(pipe);
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << output;
-  EXPECT_EQ(output, "ok\n");
+  const swesph::testing::CommandOutcome python =
+      swesph::testing::run_command("/usr/bin/python3 " + quoted(script) + " " + quoted(path));
+  EXPECT_EQ(python.exit_code, 0) << python.output;
+  EXPECT_EQ(python.output, "ok\n");
 }
 
 }  // namespace

@@ -6,19 +6,18 @@
 
 #include <gtest/gtest.h>
 #include <netcdf.h>
-#include <sys/wait.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <limits>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "support/netcdf_read_back.hpp"
+#include "support/process.hpp"
 #include "support/scratch_directory_test.hpp"
 
 namespace {
@@ -26,6 +25,10 @@ namespace {
 using swesph::CoordinateReferenceSystem;
 using swesph::describe_crs;
 using swesph::GeoreferenceError;
+using swesph::testing::CommandOutcome;
+using swesph::testing::has_program;
+using swesph::testing::quoted;
+using swesph::testing::run_command;
 
 // The text attribute's value, or "(absent)".
 std::string text_attribute(const CoordinateReferenceSystem& crs, const std::string& name) {
@@ -372,44 +375,16 @@ class DefineCrsVariable : public swesph::testing::ScratchDirectoryTest {
   }
 };
 
-struct CommandResult {
-  int exit_status = -1;
-  std::string output;  // standard output and error
-};
-CommandResult run_command(const std::string& command) {
-  CommandResult result;
-  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return result;
-  char buffer[4096];
-  std::size_t read = 0;
-  while ((read = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) result.output.append(buffer, read);
-  const int status = ::pclose(pipe);
-  result.exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
-
-bool has_program(const std::string& name) {
-  return std::system(("command -v " + name + " > /dev/null 2>&1").c_str()) == 0;
-}
-
-std::string text_attribute_in_file(int ncid, int variable, const char* name) {
-  std::size_t length = 0;
-  if (nc_inq_attlen(ncid, variable, name, &length) != NC_NOERR) return "(absent)";
-  std::string text(length, '\0');
-  if (nc_get_att_text(ncid, variable, name, text.data()) != NC_NOERR) return "(unreadable)";
-  return text;
-}
-
 TEST_F(DefineCrsVariable, GdalReadsTheCrs) {
   if (!has_program("gdalsrsinfo")) GTEST_SKIP() << "gdalsrsinfo (gdal-bin) not installed";
   const std::filesystem::path path = write_raster_file(describe_crs("EPSG:32633"));
   // The NETCDF: prefix makes GDAL open the one data variable whatever else the file holds.
   const std::string dataset = "NETCDF:\"" + path.string() + "\":height";
-  const CommandResult epsg = run_command("gdalsrsinfo -o epsg '" + dataset + "'");
-  ASSERT_EQ(epsg.exit_status, 0) << epsg.output;
+  const CommandOutcome epsg = run_command("gdalsrsinfo -o epsg " + swesph::testing::quoted(dataset));
+  ASSERT_EQ(epsg.exit_code, 0) << epsg.output;
   EXPECT_NE(epsg.output.find("EPSG:32633"), std::string::npos) << epsg.output;
-  const CommandResult info = run_command("gdalinfo '" + dataset + "'");
-  ASSERT_EQ(info.exit_status, 0) << info.output;
+  const CommandOutcome info = run_command("gdalinfo " + swesph::testing::quoted(dataset));
+  ASSERT_EQ(info.exit_code, 0) << info.output;
   EXPECT_NE(info.output.find("WGS 84 / UTM zone 33N"), std::string::npos) << info.output;
 }
 
@@ -449,8 +424,8 @@ TEST_F(DefineCrsVariable, OgrReadsALineGeometryInTheCrs) {
     file.put_values(reach, reach_numbers);
     file.close();
   }
-  const CommandResult info = run_command("ogrinfo -so -al '" + path.string() + "'");
-  ASSERT_EQ(info.exit_status, 0) << info.output;
+  const CommandOutcome info = run_command("ogrinfo -so -al " + quoted(path));
+  ASSERT_EQ(info.exit_code, 0) << info.output;
   EXPECT_NE(info.output.find("Geometry: Line String"), std::string::npos) << info.output;
   EXPECT_NE(info.output.find("Feature Count: 1"), std::string::npos) << info.output;
   EXPECT_NE(info.output.find("PROJCRS[\"OSGB36 / British National Grid\""), std::string::npos) << info.output;
@@ -460,8 +435,9 @@ TEST_F(DefineCrsVariable, OgrReadsALineGeometryInTheCrs) {
 TEST_F(DefineCrsVariable, AttributesReadBackWithNetcdf) {
   const CoordinateReferenceSystem crs = describe_crs("EPSG:2154");
   const std::filesystem::path path = write_raster_file(crs);
-  int ncid = -1;
-  ASSERT_EQ(nc_open(path.c_str(), NC_NOWRITE, &ncid), NC_NOERR);
+  swesph::testing::ReadOnlyNetcdfFile netcdf(path);
+  ASSERT_EQ(netcdf.status, NC_NOERR) << nc_strerror(netcdf.status);
+  const int ncid = netcdf.ncid;
   int variable = -1;
   ASSERT_EQ(nc_inq_varid(ncid, "crs", &variable), NC_NOERR);
   nc_type type = NC_NAT;
@@ -480,17 +456,17 @@ TEST_F(DefineCrsVariable, AttributesReadBackWithNetcdf) {
   int epsg = 0;
   ASSERT_EQ(nc_get_att_int(ncid, variable, "epsg", &epsg), NC_NOERR);
   EXPECT_EQ(epsg, 2154);
-  EXPECT_EQ(text_attribute_in_file(ncid, variable, "EPSG_code"), "EPSG:2154");
-  EXPECT_EQ(text_attribute_in_file(ncid, variable, "grid_mapping_name"), "lambert_conformal_conic");
-  EXPECT_EQ(text_attribute_in_file(ncid, variable, "projected_crs_name"), "RGF93 v1 / Lambert-93");
+  EXPECT_EQ(netcdf.text_attribute("crs", "EPSG_code"), "EPSG:2154");
+  EXPECT_EQ(netcdf.text_attribute("crs", "grid_mapping_name"), "lambert_conformal_conic");
+  EXPECT_EQ(netcdf.text_attribute("crs", "projected_crs_name"), "RGF93 v1 / Lambert-93");
 
   // Lambert-93's area of use reads "France metropolitaine" with an accent; the attribute must be ASCII.
-  const std::string wkt = text_attribute_in_file(ncid, variable, "crs_wkt");
+  const std::string wkt = netcdf.text_attribute("crs", "crs_wkt");
   EXPECT_NE(crs.wkt.find("m\xC3\xA9tropolitaine"), std::string::npos) << "PROJ's WKT changed; pick another accent";
   EXPECT_NE(wkt.find("m?tropolitaine"), std::string::npos) << wkt;
   EXPECT_TRUE(std::all_of(wkt.begin(), wkt.end(), [](char c) { return static_cast<unsigned char>(c) < 0x80; }));
-  EXPECT_EQ(text_attribute_in_file(ncid, variable, "spatial_ref"), wkt);
-  EXPECT_EQ(nc_close(ncid), NC_NOERR);
+  EXPECT_EQ(netcdf.text_attribute("crs", "spatial_ref"), wkt);
+  EXPECT_EQ(netcdf.close(), NC_NOERR);
 }
 
 }  // namespace

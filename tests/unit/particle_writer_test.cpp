@@ -6,12 +6,8 @@
 #include <gtest/gtest.h>
 #include <netcdf.h>
 #include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <array>
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -19,9 +15,10 @@
 #include <limits>
 #include <sstream>
 #include <string>
-#include <type_traits>
 #include <vector>
 
+#include "support/netcdf_read_back.hpp"
+#include "support/process.hpp"
 #include "support/scratch_directory_test.hpp"
 
 // The suite is named for the class it tests, so the fixture takes that name here, outside namespace swesph, and
@@ -30,6 +27,8 @@ namespace {
 
 using swesph::OutputError;
 using swesph::ParticleSnapshot;
+using swesph::testing::quoted;
+using swesph::testing::ReadOnlyNetcdfFile;
 
 class ParticleTrajectoryWriter : public swesph::testing::ScratchDirectoryTest {};
 
@@ -87,68 +86,9 @@ void write_sample_file(const std::filesystem::path& path, std::size_t records,
   writer.close();
 }
 
-// Reading back through netCDF-C itself, not through the wrapper the writer uses.
-struct ReadOnlyFile {
-  explicit ReadOnlyFile(const std::filesystem::path& path) { status = nc_open(path.c_str(), NC_NOWRITE, &ncid); }
-  ~ReadOnlyFile() {
-    if (status == NC_NOERR) nc_close(ncid);
-  }
-  ReadOnlyFile(const ReadOnlyFile&) = delete;
-  ReadOnlyFile& operator=(const ReadOnlyFile&) = delete;
-
-  std::size_t dimension_length(const char* name) const {
-    int dimension = -1;
-    std::size_t length = 0;
-    EXPECT_EQ(nc_inq_dimid(ncid, name, &dimension), NC_NOERR) << name;
-    EXPECT_EQ(nc_inq_dimlen(ncid, dimension, &length), NC_NOERR) << name;
-    return length;
-  }
-  int variable(const char* name) const {
-    int id = -1;
-    EXPECT_EQ(nc_inq_varid(ncid, name, &id), NC_NOERR) << name;
-    return id;
-  }
-  nc_type type(const char* name) const {
-    nc_type result = NC_NAT;
-    EXPECT_EQ(nc_inq_vartype(ncid, variable(name), &result), NC_NOERR) << name;
-    return result;
-  }
-  // The first count values (a prefix, so that a partly written last record of a killed run is not read).
-  template <typename T>
-  std::vector<T> values(const char* name, std::size_t count) const {
-    std::vector<T> result(count);
-    const std::size_t start = 0;
-    int status_of_get = NC_NOERR;
-    if constexpr (std::is_same_v<T, double>) {
-      status_of_get = nc_get_vara_double(ncid, variable(name), &start, &count, result.data());
-    } else if constexpr (std::is_same_v<T, float>) {
-      status_of_get = nc_get_vara_float(ncid, variable(name), &start, &count, result.data());
-    } else if constexpr (std::is_same_v<T, int>) {
-      status_of_get = nc_get_vara_int(ncid, variable(name), &start, &count, result.data());
-    } else {
-      static_assert(std::is_same_v<T, long long>);
-      status_of_get = nc_get_vara_longlong(ncid, variable(name), &start, &count, result.data());
-    }
-    EXPECT_EQ(status_of_get, NC_NOERR) << name << ": " << nc_strerror(status_of_get);
-    return result;
-  }
-  // A text attribute; "(absent)" if there is none. variable_name nullptr: a global attribute.
-  std::string text_attribute(const char* variable_name, const char* attribute) const {
-    const int id = variable_name == nullptr ? NC_GLOBAL : variable(variable_name);
-    std::size_t length = 0;
-    if (nc_inq_attlen(ncid, id, attribute, &length) != NC_NOERR) return "(absent)";
-    std::string text(length, '\0');
-    EXPECT_EQ(nc_get_att_text(ncid, id, attribute, text.data()), NC_NOERR) << attribute;
-    return text;
-  }
-
-  int ncid = -1;
-  int status = NC_NOERR;
-};
-
 // Every observation of the first `records` sample records, as a reader sees it: its particle id found through
 // trajectory_index, and its values (floats as stored).
-void expect_sample_records(const ReadOnlyFile& netcdf, std::size_t records) {
+void expect_sample_records(const ReadOnlyNetcdfFile& netcdf, std::size_t records) {
   const std::size_t observations = 3 * records;
   const std::size_t trajectories = records + 2;
   ASSERT_GE(netcdf.dimension_length("obs"), observations);
@@ -192,7 +132,7 @@ TEST_F(ParticleTrajectoryWriter, ParticlesArrivingLaterOpenNewTrajectories) {
     }
     writer.close();
   }
-  const ReadOnlyFile netcdf(path);
+  const ReadOnlyNetcdfFile netcdf(path);
   ASSERT_EQ(netcdf.status, NC_NOERR) << nc_strerror(netcdf.status);
   ASSERT_EQ(netcdf.dimension_length("trajectory"), 5u);
   ASSERT_EQ(netcdf.dimension_length("obs"), 9u);
@@ -208,7 +148,7 @@ TEST_F(ParticleTrajectoryWriter, ReadBackWithNetcdfCMatchesWhatWasWritten) {
   settings.deflate_level = 3;
   write_sample_file(path, 4, settings);
 
-  const ReadOnlyFile netcdf(path);
+  const ReadOnlyNetcdfFile netcdf(path);
   ASSERT_EQ(netcdf.status, NC_NOERR) << nc_strerror(netcdf.status);
   int format = 0;
   ASSERT_EQ(nc_inq_format(netcdf.ncid, &format), NC_NOERR);
@@ -261,29 +201,10 @@ TEST_F(ParticleTrajectoryWriter, ReadBackWithNetcdfCMatchesWhatWasWritten) {
   }
 }
 
-bool python_has_xarray() { return std::system("/usr/bin/python3 -c 'import xarray, netCDF4' > /dev/null 2>&1") == 0; }
-
-// Runs a shell command; returns its exit status and its standard output.
-struct CommandResult {
-  int exit_status = -1;
-  std::string output;
-};
-CommandResult run_command(const std::string& command) {
-  CommandResult result;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return result;
-  char buffer[4096];
-  std::size_t read = 0;
-  while ((read = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) result.output.append(buffer, read);
-  const int status = ::pclose(pipe);
-  result.exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
-
 // A user's view: xarray decodes the file, and one particle's track is its observations selected through
 // trajectory_index; the script is given the positions and times this test wrote for that particle.
 TEST_F(ParticleTrajectoryWriter, XarrayOpensItAndGroupsObservationsByTrajectory) {
-  if (!python_has_xarray()) GTEST_SKIP() << "/usr/bin/python3 lacks xarray or netCDF4";
+  if (!swesph::testing::python_has_xarray()) GTEST_SKIP() << "/usr/bin/python3 lacks xarray or netCDF4";
   const std::filesystem::path path = output_dir_ / "particles.nc";
   constexpr std::size_t records = 5;
   write_sample_file(path, records);
@@ -326,8 +247,9 @@ with xr.open_dataset(sys.argv[1], decode_cf=True) as ds:
     assert ds.velocity.attrs["standard_name"] == "sea_water_x_velocity"
 print("ok")
 )";
-  const CommandResult python = run_command("/usr/bin/python3 '" + script.string() + "' '" + path.string() + "' 2>&1");
-  EXPECT_EQ(python.exit_status, 0) << python.output;
+  const swesph::testing::CommandOutcome python =
+      swesph::testing::run_command("/usr/bin/python3 " + quoted(script) + " " + quoted(path));
+  EXPECT_EQ(python.exit_code, 0) << python.output;
   EXPECT_EQ(python.output, "ok\n");
 }
 
@@ -359,7 +281,7 @@ TEST_F(ParticleTrajectoryWriter, ReplacesAnExistingFileWhenAskedTo) {
     swesph::ParticleTrajectoryWriter writer(path, sample_metadata(), {}, /*overwrite=*/true);
     writer.write_record(0.0, sample_snapshot(0).view());
   }  // closed by the destructor
-  const ReadOnlyFile netcdf(path);
+  const ReadOnlyNetcdfFile netcdf(path);
   ASSERT_EQ(netcdf.status, NC_NOERR) << nc_strerror(netcdf.status);
   expect_sample_records(netcdf, 1);
 }
@@ -368,26 +290,16 @@ TEST_F(ParticleTrajectoryWriter, ReplacesAnExistingFileWhenAskedTo) {
 // The fifth may or may not have reached the disk; nothing is asserted about it.
 TEST_F(ParticleTrajectoryWriter, KilledWriterLeavesEverySyncedRecord) {
   const std::filesystem::path path = output_dir_ / "killed.nc";
-  const pid_t child = ::fork();
-  ASSERT_NE(child, -1);
-  if (child == 0) {
-    // The child must leave through SIGKILL with the writer still open: no destructor, no nc_close, no atexit.
-    try {
-      swesph::WriterSettings settings;
-      settings.sync_every = 2;
-      swesph::ParticleTrajectoryWriter writer(path, sample_metadata(), settings, false);
-      for (std::size_t r = 0; r < 5; ++r) writer.write_record(sample_time_s(r), sample_snapshot(r).view());
-      ::raise(SIGKILL);
-    } catch (...) {
-    }
-    ::_exit(1);
-  }
-  int wait_status = 0;
-  ASSERT_EQ(::waitpid(child, &wait_status, 0), child);
-  ASSERT_TRUE(WIFSIGNALED(wait_status)) << "the child failed before it could be killed";
-  EXPECT_EQ(WTERMSIG(wait_status), SIGKILL);
+  // The writer must still be open when the child dies: no destructor, no nc_close, no atexit.
+  ASSERT_NO_FATAL_FAILURE(swesph::testing::run_in_child_until_sigkill([&] {
+    swesph::WriterSettings settings;
+    settings.sync_every = 2;
+    swesph::ParticleTrajectoryWriter writer(path, sample_metadata(), settings, false);
+    for (std::size_t r = 0; r < 5; ++r) writer.write_record(sample_time_s(r), sample_snapshot(r).view());
+    ::raise(SIGKILL);
+  }));
 
-  const ReadOnlyFile netcdf(path);
+  const ReadOnlyNetcdfFile netcdf(path);
   ASSERT_EQ(netcdf.status, NC_NOERR) << nc_strerror(netcdf.status);
   expect_sample_records(netcdf, 4);
 }
@@ -415,7 +327,7 @@ TEST_F(ParticleTrajectoryWriter, RejectsMismatchedColumnLengths) {
   }
   EXPECT_EQ(writer.records_written(), 1u);
   writer.close();
-  const ReadOnlyFile netcdf(path);
+  const ReadOnlyNetcdfFile netcdf(path);
   ASSERT_EQ(netcdf.status, NC_NOERR) << nc_strerror(netcdf.status);
   EXPECT_EQ(netcdf.dimension_length("obs"), 3u);
   EXPECT_EQ(netcdf.dimension_length("trajectory"), 3u);
@@ -455,7 +367,7 @@ TEST_F(ParticleTrajectoryWriter, RejectsBadIdsTimesAndValuesBeforeWritingAnythin
   writer.write_record(sample_time_s(1), sample_snapshot(1).view());  // the writer is still usable
   writer.close();
 
-  const ReadOnlyFile netcdf(path);
+  const ReadOnlyNetcdfFile netcdf(path);
   ASSERT_EQ(netcdf.status, NC_NOERR) << nc_strerror(netcdf.status);
   EXPECT_EQ(netcdf.dimension_length("obs"), 6u);
   EXPECT_EQ(netcdf.dimension_length("trajectory"), 4u);

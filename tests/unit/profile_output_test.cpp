@@ -4,13 +4,9 @@
 #include <gtest/gtest.h>
 #include <netcdf.h>
 #include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <array>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -22,6 +18,9 @@
 #include "output/netcdf_file.hpp"
 #include "output/profile_interpolation.hpp"
 #include "output/profile_writer.hpp"
+#include "support/netcdf_read_back.hpp"
+#include "support/process.hpp"
+#include "support/scratch_directory_test.hpp"
 
 // The suites are named for the classes they test (ProfileWriter.*, NetcdfFile.*), so the fixtures take those
 // names here, outside namespace swesph, and the classes themselves are spelled swesph::ProfileWriter and
@@ -34,6 +33,11 @@ using swesph::interpolate_profile;
 using swesph::OutputError;
 using swesph::ParticleView;
 using swesph::ProfileFields;
+using swesph::testing::CommandOutcome;
+using swesph::testing::has_program;
+using swesph::testing::quoted;
+using swesph::testing::ReadOnlyNetcdfFile;
+using swesph::testing::run_command;
 
 // ---------------------------------------------------------------------------------------------------------------
 // Particle lattices
@@ -255,30 +259,11 @@ TEST(ProfileInterpolation, RejectsUnsortedOrInconsistentParticles) {
 // ---------------------------------------------------------------------------------------------------------------
 // Files
 
-// A fresh directory per test, removed afterwards.
-class TemporaryDirectoryTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    directory_ = std::filesystem::temp_directory_path() / ("swesph_" + std::string(info->test_suite_name()) + "_" +
-                                                           info->name() + "_" + std::to_string(::getpid()));
-    std::filesystem::remove_all(directory_);
-    std::filesystem::create_directories(directory_);
-  }
-  void TearDown() override {
-    std::error_code ignored;
-    std::filesystem::remove_all(directory_, ignored);
-  }
-  std::filesystem::path file(const std::string& name) const { return directory_ / name; }
-
-  std::filesystem::path directory_;
-};
-
-class NetcdfFile : public TemporaryDirectoryTest {};
-class ProfileWriter : public TemporaryDirectoryTest {};
+class NetcdfFile : public swesph::testing::ScratchDirectoryTest {};
+class ProfileWriter : public swesph::testing::ScratchDirectoryTest {};
 
 TEST_F(NetcdfFile, ErrorNamesFileVariableAndReason) {
-  const std::filesystem::path path = file("errors.nc");
+  const std::filesystem::path path = output_dir_ / "errors.nc";
   swesph::NetcdfFile netcdf = swesph::NetcdfFile::create(path, swesph::NetcdfFile::CreateMode::FailIfExists);
   const DimensionId x = netcdf.define_dimension("x", 3);
   netcdf.define_variable("bed", NC_FLOAT, std::array{x});
@@ -346,60 +331,19 @@ void write_sample_file(const std::filesystem::path& path, std::size_t records) {
   writer.close();
 }
 
-// Reading back through netCDF-C itself, not through the wrapper under test.
-struct ReadOnlyFile {
-  explicit ReadOnlyFile(const std::filesystem::path& path) { status = nc_open(path.c_str(), NC_NOWRITE, &ncid); }
-  ~ReadOnlyFile() {
-    if (status == NC_NOERR) nc_close(ncid);
-  }
-  ReadOnlyFile(const ReadOnlyFile&) = delete;
-  ReadOnlyFile& operator=(const ReadOnlyFile&) = delete;
-
-  std::size_t dimension_length(const char* name) const {
-    int dimension = -1;
-    std::size_t length = 0;
-    EXPECT_EQ(nc_inq_dimid(ncid, name, &dimension), NC_NOERR) << name;
-    EXPECT_EQ(nc_inq_dimlen(ncid, dimension, &length), NC_NOERR) << name;
-    return length;
-  }
-  int variable(const char* name) const {
-    int id = -1;
-    EXPECT_EQ(nc_inq_varid(ncid, name, &id), NC_NOERR) << name;
-    return id;
-  }
-  std::vector<double> doubles(const char* name, std::size_t count) const {
-    std::vector<double> values(count);
-    EXPECT_EQ(nc_get_var_double(ncid, variable(name), values.data()), NC_NOERR) << name;
-    return values;
-  }
-  std::vector<float> floats(const char* name, std::size_t count) const {
-    std::vector<float> values(count);
-    EXPECT_EQ(nc_get_var_float(ncid, variable(name), values.data()), NC_NOERR) << name;
-    return values;
-  }
-  std::vector<signed char> bytes(const char* name, std::size_t count) const {
-    std::vector<signed char> values(count);
-    EXPECT_EQ(nc_get_var_schar(ncid, variable(name), values.data()), NC_NOERR) << name;
-    return values;
-  }
-
-  int ncid = -1;
-  int status = NC_NOERR;
-};
-
 // Every value of the first `records` records of the sample, as a reader sees it: floats, dry nodes filled.
-void expect_sample_records(const ReadOnlyFile& netcdf, std::size_t records) {
+void expect_sample_records(const ReadOnlyNetcdfFile& netcdf, std::size_t records) {
   constexpr float fill = -9999.0f;
   const std::size_t n = sample_point_count;
-  EXPECT_EQ(netcdf.doubles("time", records),
+  EXPECT_EQ(netcdf.values<double>("time", records),
             std::vector<double>(sample_times_s.begin(), sample_times_s.begin() + static_cast<long>(records)));
-  EXPECT_EQ(netcdf.doubles("chainage", n), sample_chainage());
-  const std::vector<float> bed = netcdf.floats("mesh1d_node_z", n);
-  const std::vector<float> depth = netcdf.floats("water_depth", records * n);
-  const std::vector<float> surface = netcdf.floats("water_surface_elevation", records * n);
-  const std::vector<float> velocity = netcdf.floats("velocity", records * n);
-  const std::vector<float> discharge = netcdf.floats("discharge", records * n);
-  const std::vector<signed char> wet = netcdf.bytes("wet", records * n);
+  EXPECT_EQ(netcdf.values<double>("chainage", n), sample_chainage());
+  const std::vector<float> bed = netcdf.values<float>("mesh1d_node_z", n);
+  const std::vector<float> depth = netcdf.values<float>("water_depth", records * n);
+  const std::vector<float> surface = netcdf.values<float>("water_surface_elevation", records * n);
+  const std::vector<float> velocity = netcdf.values<float>("velocity", records * n);
+  const std::vector<float> discharge = netcdf.values<float>("discharge", records * n);
+  const std::vector<signed char> wet = netcdf.values<signed char>("wet", records * n);
   const auto as_stored = [&](double value) { return std::isnan(value) ? fill : static_cast<float>(value); };
   for (std::size_t r = 0; r < records; ++r) {
     const ProfileFields expected = sample_fields(r);
@@ -417,7 +361,7 @@ void expect_sample_records(const ReadOnlyFile& netcdf, std::size_t records) {
 }
 
 TEST_F(ProfileWriter, ReadBackMatchesWrittenValues) {
-  const std::filesystem::path path = file("profiles.nc");
+  const std::filesystem::path path = output_dir_ / "profiles.nc";
   const std::vector<double> chainage = sample_chainage();
   {
     swesph::ProfileWriter writer(path, sample_layout(chainage), sample_metadata(), {}, false);
@@ -427,7 +371,7 @@ TEST_F(ProfileWriter, ReadBackMatchesWrittenValues) {
     }
   }  // closed by the destructor
 
-  const ReadOnlyFile netcdf(path);
+  const ReadOnlyNetcdfFile netcdf(path);
   ASSERT_EQ(netcdf.status, NC_NOERR) << nc_strerror(netcdf.status);
   int format = 0;
   ASSERT_EQ(nc_inq_format(netcdf.ncid, &format), NC_NOERR);
@@ -459,7 +403,7 @@ std::string read_whole_file(const std::filesystem::path& path) {
 }
 
 TEST_F(ProfileWriter, RefusesToOverwriteExistingFile) {
-  const std::filesystem::path path = file("precious.nc");
+  const std::filesystem::path path = output_dir_ / "precious.nc";
   std::ofstream(path) << "results of a three-day run\n";
   const auto modified = std::filesystem::last_write_time(path);
 
@@ -477,19 +421,20 @@ TEST_F(ProfileWriter, RefusesToOverwriteExistingFile) {
 }
 
 TEST_F(ProfileWriter, OverwritesExistingFileWhenAsked) {
-  const std::filesystem::path path = file("old.nc");
+  const std::filesystem::path path = output_dir_ / "old.nc";
   std::ofstream(path) << "stale";
   {
     swesph::ProfileWriter writer(path, sample_layout(sample_chainage()), sample_metadata(), {}, /*overwrite=*/true);
     writer.write_record(0.0, sample_fields(0));
   }
-  const ReadOnlyFile netcdf(path);
+  const ReadOnlyNetcdfFile netcdf(path);
   ASSERT_EQ(netcdf.status, NC_NOERR) << nc_strerror(netcdf.status);
   EXPECT_EQ(netcdf.dimension_length("time"), 1u);
 }
 
 TEST_F(ProfileWriter, RejectsInconsistentRecords) {
-  swesph::ProfileWriter writer(file("profiles.nc"), sample_layout(sample_chainage()), sample_metadata(), {}, false);
+  swesph::ProfileWriter writer(output_dir_ / "profiles.nc", sample_layout(sample_chainage()), sample_metadata(), {},
+                               false);
   ProfileFields short_record = sample_fields(0);
   short_record.velocity_m_per_s.pop_back();
   EXPECT_THROW(writer.write_record(0.0, short_record), OutputError);
@@ -503,64 +448,35 @@ TEST_F(ProfileWriter, RejectsInconsistentRecords) {
 }
 
 TEST_F(ProfileWriter, RejectsUnorderedChainageWithoutCreatingAFile) {
-  const std::filesystem::path path = file("unordered.nc");
+  const std::filesystem::path path = output_dir_ / "unordered.nc";
   const std::vector<double> chainage{0.0, 2.0, 1.0};
   EXPECT_THROW(swesph::ProfileWriter(path, sample_layout(chainage), sample_metadata(), {}, false), OutputError);
   EXPECT_FALSE(std::filesystem::exists(path));
 }
 
 TEST_F(ProfileWriter, RecordsSurviveWithoutClose) {
-  const std::filesystem::path path = file("killed.nc");
-  const pid_t child = ::fork();
-  ASSERT_NE(child, -1);
-  if (child == 0) {
-    // The child must leave through SIGKILL with the writer still open: no destructor, no nc_close, no atexit.
-    try {
-      const std::vector<double> chainage = sample_chainage();
-      swesph::ProfileWriter writer(path, sample_layout(chainage), sample_metadata(), {}, false);
-      writer.write_record(sample_times_s[0], sample_fields(0));
-      writer.write_record(sample_times_s[1], sample_fields(1));
-      ::raise(SIGKILL);
-    } catch (...) {
-    }
-    ::_exit(1);
-  }
-  int wait_status = 0;
-  ASSERT_EQ(::waitpid(child, &wait_status, 0), child);
-  ASSERT_TRUE(WIFSIGNALED(wait_status)) << "the child failed before it could be killed";
-  EXPECT_EQ(WTERMSIG(wait_status), SIGKILL);
+  const std::filesystem::path path = output_dir_ / "killed.nc";
+  // The writer must still be open when the child dies: no destructor, no nc_close, no atexit.
+  ASSERT_NO_FATAL_FAILURE(swesph::testing::run_in_child_until_sigkill([&] {
+    const std::vector<double> chainage = sample_chainage();
+    swesph::ProfileWriter writer(path, sample_layout(chainage), sample_metadata(), {}, false);
+    writer.write_record(sample_times_s[0], sample_fields(0));
+    writer.write_record(sample_times_s[1], sample_fields(1));
+    ::raise(SIGKILL);
+  }));
 
-  const ReadOnlyFile netcdf(path);
+  const ReadOnlyNetcdfFile netcdf(path);
   ASSERT_EQ(netcdf.status, NC_NOERR) << nc_strerror(netcdf.status);
   EXPECT_EQ(netcdf.dimension_length("time"), 2u);
   expect_sample_records(netcdf, 2);
 }
 
-// Runs a shell command; returns its exit status and its standard output.
-struct CommandResult {
-  int exit_status = -1;
-  std::string output;
-};
-CommandResult run_command(const std::string& command) {
-  CommandResult result;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return result;
-  char buffer[4096];
-  std::size_t read = 0;
-  while ((read = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) result.output.append(buffer, read);
-  const int status = ::pclose(pipe);
-  result.exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
-
-bool has_ncdump() { return std::system("command -v ncdump > /dev/null 2>&1") == 0; }
-
 TEST_F(ProfileWriter, HeaderHasStandardNames) {
-  if (!has_ncdump()) GTEST_SKIP() << "ncdump (netcdf-bin) not installed";
-  const std::filesystem::path path = file("header.nc");
+  if (!has_program("ncdump")) GTEST_SKIP() << "ncdump (netcdf-bin) not installed";
+  const std::filesystem::path path = output_dir_ / "header.nc";
   write_sample_file(path, 2);
-  const CommandResult ncdump = run_command("ncdump -h '" + path.string() + "'");
-  ASSERT_EQ(ncdump.exit_status, 0) << ncdump.output;
+  const CommandOutcome ncdump = run_command("ncdump -h " + quoted(path));
+  ASSERT_EQ(ncdump.exit_code, 0) << ncdump.output;
   const std::string* header = &ncdump.output;
 
   for (const char* line : {
@@ -601,12 +517,68 @@ TEST_F(ProfileWriter, HeaderHasStandardNames) {
   }
 }
 
+// output.significant_digits: netCDF-C's granular BitRound keeps d significant decimal digits, an error of at most half
+// a unit in the d-th digit (relative 0.5 * 10^(1 - d): 5e-3 for d = 3), and deflate packs the rest: the file shrinks.
+TEST_F(ProfileWriter, QuantisationKeepsTheAskedForDigitsAndShrinksTheFile) {
+  // A smooth, irregular profile over many nodes, as a real run gives (the 10-point sample compresses to nothing).
+  const std::vector<double> chainage = evenly_spaced(0.0, 999.0, 1000);
+  ProfileFields fields;
+  for (const double x : chainage) {
+    const double depth = 2.0 + std::sin(0.013 * x) + 1e-3 * std::cos(1.7 * x);
+    fields.bed_elevation_m.push_back(0.001 * x);
+    fields.water_depth_m.push_back(depth);
+    fields.water_surface_elevation_m.push_back(depth + 0.001 * x);
+    fields.velocity_m_per_s.push_back(1.0 / depth);
+    fields.discharge_m3_per_s.push_back(1.0);
+    fields.wet.push_back(1);
+  }
+  const auto write = [&](const std::filesystem::path& path, int digits) {
+    swesph::WriterSettings settings;
+    settings.significant_digits = digits;
+    swesph::ProfileWriter writer(path, sample_layout(chainage), sample_metadata(), settings, false);
+    for (int r = 0; r < 20; ++r) writer.write_record(r, fields);
+    writer.close();
+  };
+  const std::filesystem::path exact = output_dir_ / "exact.nc", rounded = output_dir_ / "rounded.nc";
+  write(exact, 0);
+  write(rounded, 3);
+  EXPECT_LT(std::filesystem::file_size(rounded), 0.8 * static_cast<double>(std::filesystem::file_size(exact)))
+      << std::filesystem::file_size(rounded) << " vs " << std::filesystem::file_size(exact);
+  const ReadOnlyNetcdfFile netcdf(rounded);
+  ASSERT_EQ(netcdf.status, NC_NOERR);
+  const std::vector<float> depth = netcdf.values<float>("water_depth", chainage.size());
+  for (std::size_t i = 0; i < chainage.size(); ++i)
+    EXPECT_NEAR(depth[i], fields.water_depth_m[i], 5e-3 * fields.water_depth_m[i]) << i;
+  int mode = 0, digits = 0;
+  ASSERT_EQ(nc_inq_var_quantize(netcdf.ncid, netcdf.variable("water_depth"), &mode, &digits), NC_NOERR);
+  EXPECT_EQ(mode, NC_QUANTIZE_GRANULARBR);
+  EXPECT_EQ(digits, 3);
+}
+
+// output.deflate_level and output.sync_every reach the file: level 0 stores the fields uncompressed.
+TEST_F(ProfileWriter, DeflateLevelZeroWritesUncompressedFields) {
+  const std::filesystem::path path = output_dir_ / "plain.nc";
+  swesph::WriterSettings settings;
+  settings.deflate_level = 0;
+  settings.sync_every = 2;
+  {
+    swesph::ProfileWriter writer(path, sample_layout(sample_chainage()), sample_metadata(), settings, false);
+    for (std::size_t r = 0; r < 3; ++r) writer.write_record(sample_times_s[r], sample_fields(r));
+  }
+  const ReadOnlyNetcdfFile netcdf(path);
+  ASSERT_EQ(netcdf.status, NC_NOERR);
+  int shuffle = -1, deflate = -1, level = -1;
+  ASSERT_EQ(nc_inq_var_deflate(netcdf.ncid, netcdf.variable("water_depth"), &shuffle, &deflate, &level), NC_NOERR);
+  EXPECT_EQ(deflate, 0);
+  expect_sample_records(netcdf, 3);  // the third record, after the last sync, is flushed by the close
+}
+
 TEST_F(ProfileWriter, StoresRecordsInCompressedOneRecordChunks) {
-  if (!has_ncdump()) GTEST_SKIP() << "ncdump (netcdf-bin) not installed";
-  const std::filesystem::path path = file("chunks.nc");
+  if (!has_program("ncdump")) GTEST_SKIP() << "ncdump (netcdf-bin) not installed";
+  const std::filesystem::path path = output_dir_ / "chunks.nc";
   write_sample_file(path, 1);
-  const CommandResult ncdump = run_command("ncdump -hs '" + path.string() + "'");
-  ASSERT_EQ(ncdump.exit_status, 0) << ncdump.output;
+  const CommandOutcome ncdump = run_command("ncdump -hs " + quoted(path));
+  ASSERT_EQ(ncdump.exit_code, 0) << ncdump.output;
   const std::string* header = &ncdump.output;
   for (const char* variable : {"water_depth", "water_surface_elevation", "velocity", "discharge", "wet"}) {
     const std::string name(variable);
@@ -617,15 +589,13 @@ TEST_F(ProfileWriter, StoresRecordsInCompressedOneRecordChunks) {
   EXPECT_NE(header->find(":_Format = \"netCDF-4\" ;"), std::string::npos);
 }
 
-bool python_has_xarray() { return std::system("/usr/bin/python3 -c 'import xarray, netCDF4' > /dev/null 2>&1") == 0; }
-
 TEST_F(ProfileWriter, XarrayDecodes) {
-  if (!python_has_xarray()) GTEST_SKIP() << "/usr/bin/python3 lacks xarray or netCDF4";
-  const std::filesystem::path path = file("xarray.nc");
+  if (!swesph::testing::python_has_xarray()) GTEST_SKIP() << "/usr/bin/python3 lacks xarray or netCDF4";
+  const std::filesystem::path path = output_dir_ / "xarray.nc";
   write_sample_file(path, 3);
 
   // The checks run as a script file: no shell quoting of the Python source.
-  const std::filesystem::path script = file("check_xarray.py");
+  const std::filesystem::path script = output_dir_ / "check_xarray.py";
   std::ofstream(script) << R"(import sys
 import numpy as np
 import xarray as xr
@@ -648,8 +618,8 @@ with xr.open_dataset(sys.argv[1]) as ds:
     assert ds.water_depth.attrs["standard_name"] == "sea_floor_depth_below_sea_surface"
 print("ok")
 )";
-  const CommandResult python = run_command("/usr/bin/python3 '" + script.string() + "' '" + path.string() + "' 2>&1");
-  EXPECT_EQ(python.exit_status, 0) << python.output;
+  const CommandOutcome python = run_command("/usr/bin/python3 " + quoted(script) + " " + quoted(path));
+  EXPECT_EQ(python.exit_code, 0) << python.output;
   EXPECT_EQ(python.output, "ok\n");
 }
 

@@ -3,9 +3,7 @@
 #include "output/sha256.hpp"
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -13,6 +11,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "support/process.hpp"
 #include "support/scratch_directory_test.hpp"
 
 namespace {
@@ -45,15 +44,10 @@ class Sha256File : public swesph::testing::ScratchDirectoryTest {};
 // sha256sum's digest of every path, from one run of the real program: "<hex>  <path>" per line.
 std::map<std::string, std::string> sha256sum_digests(const std::filesystem::path& directory) {
   std::map<std::string, std::string> digests;
-  FILE* pipe = ::popen(("cd '" + directory.string() + "' && /usr/bin/sha256sum -- *").c_str(), "r");
-  if (pipe == nullptr) return digests;
-  std::string output;
-  char buffer[4096];
-  std::size_t read = 0;
-  while ((read = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) output.append(buffer, read);
-  const int status = ::pclose(pipe);
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "sha256sum failed:\n" << output;
-  std::istringstream lines(output);
+  const swesph::testing::CommandOutcome sha256sum =
+      swesph::testing::run_command("cd " + swesph::testing::quoted(directory) + " && /usr/bin/sha256sum -- *");
+  EXPECT_EQ(sha256sum.exit_code, 0) << "sha256sum failed:\n" << sha256sum.output;
+  std::istringstream lines(sha256sum.output);
   std::string digest, name;
   while (lines >> digest >> name) digests[name] = digest;
   return digests;

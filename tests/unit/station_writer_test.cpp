@@ -6,14 +6,10 @@
 #include <gtest/gtest.h>
 #include <netcdf.h>
 #include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -21,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "support/netcdf_read_back.hpp"
+#include "support/process.hpp"
 #include "support/scratch_directory_test.hpp"
 
 // The suites are named for what they test (StationWriter.*), so the fixture takes that name here, outside
@@ -32,6 +30,10 @@ using swesph::OutputError;
 using swesph::PlacedPoints;
 using swesph::ProfileFields;
 using swesph::Station;
+using swesph::testing::CommandOutcome;
+using swesph::testing::quoted;
+using swesph::testing::ReadOnlyNetcdfFile;
+using swesph::testing::run_command;
 
 class StationWriter : public swesph::testing::ScratchDirectoryTest {};
 
@@ -105,77 +107,31 @@ swesph::VariableId define_test_crs(swesph::NetcdfFile& file) {
   return crs;
 }
 
-// Reading back through netCDF-C itself, not through the wrapper under test.
-struct ReadOnlyFile {
-  explicit ReadOnlyFile(const std::filesystem::path& path) { status = nc_open(path.c_str(), NC_NOWRITE, &ncid); }
-  ~ReadOnlyFile() {
-    if (status == NC_NOERR) nc_close(ncid);
+// The station names, as a reader sees them: the char (station, name_strlen) variable, each name up to its NUL.
+std::vector<std::string> station_names(const ReadOnlyNetcdfFile& netcdf) {
+  const std::size_t count = netcdf.dimension_length("station"), length = netcdf.dimension_length("name_strlen");
+  std::vector<char> text(count * length);
+  EXPECT_EQ(nc_get_var_text(netcdf.ncid, netcdf.variable("station_name"), text.data()), NC_NOERR);
+  std::vector<std::string> names;
+  for (std::size_t k = 0; k < count; ++k) {
+    const char* begin = text.data() + k * length;
+    names.emplace_back(begin, std::find(begin, begin + length, '\0'));
   }
-  ReadOnlyFile(const ReadOnlyFile&) = delete;
-  ReadOnlyFile& operator=(const ReadOnlyFile&) = delete;
-
-  std::size_t dimension_length(const char* name) const {
-    int dimension = -1;
-    std::size_t length = 0;
-    EXPECT_EQ(nc_inq_dimid(ncid, name, &dimension), NC_NOERR) << name;
-    EXPECT_EQ(nc_inq_dimlen(ncid, dimension, &length), NC_NOERR) << name;
-    return length;
-  }
-  int variable(const char* name) const {
-    int id = -1;
-    EXPECT_EQ(nc_inq_varid(ncid, name, &id), NC_NOERR) << name;
-    return id;
-  }
-  std::vector<double> doubles(const char* name, std::size_t count) const {
-    std::vector<double> values(count);
-    EXPECT_EQ(nc_get_var_double(ncid, variable(name), values.data()), NC_NOERR) << name;
-    return values;
-  }
-  std::vector<float> floats(const char* name, std::size_t count) const {
-    std::vector<float> values(count);
-    EXPECT_EQ(nc_get_var_float(ncid, variable(name), values.data()), NC_NOERR) << name;
-    return values;
-  }
-  std::vector<signed char> bytes(const char* name, std::size_t count) const {
-    std::vector<signed char> values(count);
-    EXPECT_EQ(nc_get_var_schar(ncid, variable(name), values.data()), NC_NOERR) << name;
-    return values;
-  }
-  std::string text_attribute(int variable_id, const char* name) const {
-    std::size_t length = 0;
-    if (nc_inq_attlen(ncid, variable_id, name, &length) != NC_NOERR) return "(absent)";
-    std::string text(length, '\0');
-    EXPECT_EQ(nc_get_att_text(ncid, variable_id, name, text.data()), NC_NOERR) << name;
-    return text;
-  }
-  std::vector<std::string> station_names() const {
-    const std::size_t count = dimension_length("station"), length = dimension_length("name_strlen");
-    std::vector<char> text(count * length);
-    EXPECT_EQ(nc_get_var_text(ncid, variable("station_name"), text.data()), NC_NOERR);
-    std::vector<std::string> names;
-    for (std::size_t k = 0; k < count; ++k) {
-      const char* begin = text.data() + k * length;
-      names.emplace_back(begin, std::find(begin, begin + length, '\0'));
-    }
-    return names;
-  }
-
-  int ncid = -1;
-  int status = NC_NOERR;
-};
+  return names;
+}
 
 // Every value of the first `records` sample records, as a reader sees them: floats, missing values filled.
-void expect_sample_records(const ReadOnlyFile& netcdf, std::size_t records, bool with_tracer) {
+void expect_sample_records(const ReadOnlyNetcdfFile& netcdf, std::size_t records, bool with_tracer) {
   const std::size_t n = sample_stations.size();
-  EXPECT_EQ(netcdf.doubles("time", records),
+  EXPECT_EQ(netcdf.values<double>("time", records),
             std::vector<double>(sample_times_s.begin(), sample_times_s.begin() + static_cast<long>(records)));
-  const std::vector<float> depth = netcdf.floats("water_depth", records * n);
-  const std::vector<float> surface = netcdf.floats("water_surface_elevation", records * n);
-  const std::vector<float> velocity = netcdf.floats("velocity", records * n);
-  const std::vector<float> discharge = netcdf.floats("discharge", records * n);
-  const std::vector<signed char> wet = netcdf.bytes("wet", records * n);
+  const std::vector<float> depth = netcdf.values<float>("water_depth", records * n);
+  const std::vector<float> surface = netcdf.values<float>("water_surface_elevation", records * n);
+  const std::vector<float> velocity = netcdf.values<float>("velocity", records * n);
+  const std::vector<float> discharge = netcdf.values<float>("discharge", records * n);
+  const std::vector<signed char> wet = netcdf.values<signed char>("wet", records * n);
   const std::vector<float> tracer =
-      with_tracer ? netcdf.floats("tracer_concentration", records * n) : std::vector<float>(records * n);
+      with_tracer ? netcdf.values<float>("tracer_concentration", records * n) : std::vector<float>(records * n);
   const auto as_stored = [](double value) { return std::isnan(value) ? fill : static_cast<float>(value); };
   for (std::size_t r = 0; r < records; ++r) {
     const ProfileFields expected = sample_fields(r);
@@ -199,22 +155,6 @@ std::string read_whole_file(const std::filesystem::path& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-struct CommandResult {
-  int exit_status = -1;
-  std::string output;
-};
-CommandResult run_command(const std::string& command) {
-  CommandResult result;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return result;
-  char buffer[4096];
-  std::size_t read = 0;
-  while ((read = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) result.output.append(buffer, read);
-  const int status = ::pclose(pipe);
-  result.exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
-
 void write_placed_sample_file(const std::filesystem::path& path, std::size_t records) {
   const PlacedPoints placement = sample_placement();
   swesph::StationWriter writer(path, sample_stations, &placement, define_test_crs, sample_metadata(), {}, false,
@@ -233,7 +173,7 @@ TEST_F(StationWriter, ReadBackWithNetcdfCMatchesTheRecords) {
     }
   }  // closed by the destructor
 
-  const ReadOnlyFile netcdf(path);
+  const ReadOnlyNetcdfFile netcdf(path);
   ASSERT_EQ(netcdf.status, NC_NOERR) << nc_strerror(netcdf.status);
   EXPECT_EQ(netcdf.dimension_length("time"), 3u);
   EXPECT_EQ(netcdf.dimension_length("station"), 3u);
@@ -246,29 +186,28 @@ TEST_F(StationWriter, ReadBackWithNetcdfCMatchesTheRecords) {
   ASSERT_EQ(nc_inq_dimname(netcdf.ncid, unlimited_ids[0], unlimited_name), NC_NOERR);
   EXPECT_STREQ(unlimited_name, "time");
 
-  EXPECT_EQ(netcdf.station_names(), (std::vector<std::string>{"upstream gauge", "bridge", "G3"}));
-  EXPECT_EQ(netcdf.doubles("chainage", 3), (std::vector<double>{1.5, 4.0, 7.25}));
+  EXPECT_EQ(station_names(netcdf), (std::vector<std::string>{"upstream gauge", "bridge", "G3"}));
+  EXPECT_EQ(netcdf.values<double>("chainage", 3), (std::vector<double>{1.5, 4.0, 7.25}));
   expect_sample_records(netcdf, 3, /*with_tracer=*/true);
 
-  EXPECT_EQ(netcdf.text_attribute(NC_GLOBAL, "featureType"), "timeSeries");
-  EXPECT_EQ(netcdf.text_attribute(NC_GLOBAL, "Conventions"), "CF-1.8");
-  EXPECT_EQ(netcdf.text_attribute(netcdf.variable("station_name"), "cf_role"), "timeseries_id");
-  EXPECT_EQ(netcdf.text_attribute(netcdf.variable("time"), "units"), "seconds since 2021-07-14 00:00:00");
+  EXPECT_EQ(netcdf.text_attribute(nullptr, "featureType"), "timeSeries");
+  EXPECT_EQ(netcdf.text_attribute(nullptr, "Conventions"), "CF-1.8");
+  EXPECT_EQ(netcdf.text_attribute("station_name", "cf_role"), "timeseries_id");
+  EXPECT_EQ(netcdf.text_attribute("time", "units"), "seconds since 2021-07-14 00:00:00");
   for (const char* name :
        {"water_depth", "water_surface_elevation", "velocity", "discharge", "wet", "tracer_concentration"}) {
     SCOPED_TRACE(name);
-    EXPECT_EQ(netcdf.text_attribute(netcdf.variable(name), "coordinates"), "time chainage station_name");
-    EXPECT_EQ(netcdf.text_attribute(netcdf.variable(name), "grid_mapping"), "(absent)");
+    EXPECT_EQ(netcdf.text_attribute(name, "coordinates"), "time chainage station_name");
+    EXPECT_EQ(netcdf.text_attribute(name, "grid_mapping"), "(absent)");
   }
-  EXPECT_EQ(netcdf.text_attribute(netcdf.variable("tracer_concentration"), "units"), "kg m-3");
-  EXPECT_EQ(netcdf.text_attribute(netcdf.variable("tracer_concentration"), "standard_name"), "(absent)");
+  EXPECT_EQ(netcdf.text_attribute("tracer_concentration", "units"), "kg m-3");
+  EXPECT_EQ(netcdf.text_attribute("tracer_concentration", "standard_name"), "(absent)");
   int x_variable = -1;
   EXPECT_EQ(nc_inq_varid(netcdf.ncid, "x", &x_variable), NC_ENOTVAR) << "a local channel has no x/y";
 }
 
 TEST_F(StationWriter, XarrayOpensItAsTimeSeriesAndSelectsAStationByName) {
-  if (std::system("/usr/bin/python3 -c 'import xarray, netCDF4' > /dev/null 2>&1") != 0)
-    GTEST_SKIP() << "/usr/bin/python3 lacks xarray or netCDF4";
+  if (!swesph::testing::python_has_xarray()) GTEST_SKIP() << "/usr/bin/python3 lacks xarray or netCDF4";
   const std::filesystem::path path = output_dir_ / "stations_xarray.nc";
   write_placed_sample_file(path, 3);
 
@@ -301,17 +240,17 @@ with xr.open_dataset(sys.argv[1], decode_cf=True) as ds:
     assert ds.tracer_concentration.attrs["units"] == "kg m-3"
 print("ok")
 )";
-  const CommandResult python = run_command("/usr/bin/python3 '" + script.string() + "' '" + path.string() + "' 2>&1");
-  EXPECT_EQ(python.exit_status, 0) << python.output;
+  const CommandOutcome python = run_command("/usr/bin/python3 " + quoted(script) + " " + quoted(path));
+  EXPECT_EQ(python.exit_code, 0) << python.output;
   EXPECT_EQ(python.output, "ok\n");
 }
 
 TEST_F(StationWriter, HeaderFollowsTheOrthogonalTimeSeriesForm) {
-  if (std::system("command -v ncdump > /dev/null 2>&1") != 0) GTEST_SKIP() << "ncdump (netcdf-bin) not installed";
+  if (!swesph::testing::has_program("ncdump")) GTEST_SKIP() << "ncdump (netcdf-bin) not installed";
   const std::filesystem::path path = output_dir_ / "header.nc";
   write_placed_sample_file(path, 2);
-  const CommandResult ncdump = run_command("ncdump -h '" + path.string() + "'");
-  ASSERT_EQ(ncdump.exit_status, 0) << ncdump.output;
+  const CommandOutcome ncdump = run_command("ncdump -h " + quoted(path));
+  ASSERT_EQ(ncdump.exit_code, 0) << ncdump.output;
   const std::string& header = ncdump.output;
   for (const char* line : {
            "time = UNLIMITED ; // (2 currently)",
@@ -375,7 +314,7 @@ TEST_F(StationWriter, RefusesToOverwrite) {
     swesph::StationWriter writer(path, sample_stations, nullptr, {}, sample_metadata(), {}, /*overwrite=*/true);
     writer.write_record(0.0, sample_fields(0));
   }
-  const ReadOnlyFile netcdf(path);
+  const ReadOnlyNetcdfFile netcdf(path);
   ASSERT_EQ(netcdf.status, NC_NOERR) << nc_strerror(netcdf.status);
   EXPECT_EQ(netcdf.dimension_length("time"), 1u);
 }
@@ -384,27 +323,16 @@ TEST_F(StationWriter, RefusesToOverwrite) {
 // four synced records, readable and intact.
 TEST_F(StationWriter, KilledWriterKeepsSyncedRecords) {
   const std::filesystem::path path = output_dir_ / "killed.nc";
-  const pid_t child = ::fork();
-  ASSERT_NE(child, -1);
-  if (child == 0) {
-    // The child must leave through SIGKILL with the writer still open: no destructor, no nc_close, no atexit.
-    try {
-      swesph::WriterSettings settings;
-      settings.sync_every = 2;
-      swesph::StationWriter writer(path, sample_stations, nullptr, {}, sample_metadata(), settings, false,
-                                   tracer_field);
-      for (std::size_t r = 0; r < 5; ++r) writer.write_record(sample_times_s[r], sample_fields(r), sample_tracer(r));
-      ::raise(SIGKILL);
-    } catch (...) {
-    }
-    ::_exit(1);
-  }
-  int wait_status = 0;
-  ASSERT_EQ(::waitpid(child, &wait_status, 0), child);
-  ASSERT_TRUE(WIFSIGNALED(wait_status)) << "the child failed before it could be killed";
-  EXPECT_EQ(WTERMSIG(wait_status), SIGKILL);
+  // The writer must still be open when the child dies: no destructor, no nc_close, no atexit.
+  ASSERT_NO_FATAL_FAILURE(swesph::testing::run_in_child_until_sigkill([&] {
+    swesph::WriterSettings settings;
+    settings.sync_every = 2;
+    swesph::StationWriter writer(path, sample_stations, nullptr, {}, sample_metadata(), settings, false, tracer_field);
+    for (std::size_t r = 0; r < 5; ++r) writer.write_record(sample_times_s[r], sample_fields(r), sample_tracer(r));
+    ::raise(SIGKILL);
+  }));
 
-  const ReadOnlyFile netcdf(path);
+  const ReadOnlyNetcdfFile netcdf(path);
   ASSERT_EQ(netcdf.status, NC_NOERR) << nc_strerror(netcdf.status);
   const std::size_t records = netcdf.dimension_length("time");
   EXPECT_GE(records, 4u);
@@ -481,7 +409,7 @@ TEST_F(StationWriter, RejectsInconsistentRecordsWritingNothing) {
     EXPECT_EQ(writer.records_written(), 1u);
     writer.close();
   }
-  const ReadOnlyFile netcdf(path);
+  const ReadOnlyNetcdfFile netcdf(path);
   ASSERT_EQ(netcdf.status, NC_NOERR) << nc_strerror(netcdf.status);
   EXPECT_EQ(netcdf.dimension_length("time"), 1u);
   expect_sample_records(netcdf, 1, /*with_tracer=*/true);
