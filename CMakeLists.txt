@@ -10,6 +10,7 @@ endif()
 
 option(SWESPH_WERROR "Treat warnings as errors (CI)" OFF)
 option(SWESPH_BUILD_TESTS "Build the test suite" ON)
+option(SWESPH_OPENMP "Share the particle loops among threads (OpenMP); results do not depend on the thread count" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(netCDF REQUIRED CONFIG)
@@ -18,6 +19,9 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Boost 1.74 REQUIRED)  # header-only: Boost.Odeint
 find_package(PROJ 9 REQUIRED CONFIG)  # centreline CRS: WKT, grid mapping, lon/lat
+if(SWESPH_OPENMP)
+  find_package(OpenMP REQUIRED)  # GCC's libgomp
+endif()
 
 add_library(swesph_warnings INTERFACE)
 target_compile_options(swesph_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
@@ -30,3 +34,6 @@ if(SWESPH_BUILD_TESTS)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
 endif()
+
+# Kernel micro-benchmarks (Google Benchmark): built always, timed only on demand.
+add_subdirectory(bench)

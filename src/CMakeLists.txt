@@ -15,6 +15,9 @@ add_library(swesph_core STATIC ${SWESPH_CORE_SOURCES})
 target_include_directories(swesph_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(swesph_core PUBLIC Eigen3::Eigen netCDF::netcdf PROJ::proj tomlplusplus::tomlplusplus fmt::fmt Boost::headers
   PRIVATE swesph_warnings)
+if(SWESPH_OPENMP)
+  target_link_libraries(swesph_core PUBLIC OpenMP::OpenMP_CXX)
+endif()
 target_compile_definitions(swesph_core PUBLIC SWESPH_VERSION="${PROJECT_VERSION}"
   SWESPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -1,4 +1,5 @@
-# One executable per test layer; CTest labels carry the layer name.
+# One executable per test layer; CTest labels carry the layer name. Tests run one OpenMP thread each (ctest -j runs
+# several at once; a test that compares thread counts sets its own).
 include(GoogleTest)
 foreach(layer unit verification convergence regression extreme)
   file(GLOB SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*.cpp)
@@ -13,17 +14,17 @@ foreach(layer unit verification convergence regression extreme)
     if(layer STREQUAL "verification")
       # Tests named FullCount.* run at the paper's particle counts: label verification_full (CI skips it).
       gtest_discover_tests(swesph_${layer}_tests TEST_FILTER "-FullCount.*"
-        PROPERTIES LABELS ${layer} DISCOVERY_TIMEOUT 60)
+        PROPERTIES LABELS ${layer} ENVIRONMENT OMP_NUM_THREADS=1 DISCOVERY_TIMEOUT 60)
       gtest_discover_tests(swesph_${layer}_tests TEST_FILTER "FullCount.*"
-        PROPERTIES LABELS verification_full DISCOVERY_TIMEOUT 60)
+        PROPERTIES LABELS verification_full ENVIRONMENT OMP_NUM_THREADS=1 DISCOVERY_TIMEOUT 60)
     elseif(layer STREQUAL "regression")
       # Qgis.* needs python3-qgis, which the default set-up does not install: label qgis, run on demand.
       gtest_discover_tests(swesph_${layer}_tests TEST_FILTER "-Qgis.*"
-        PROPERTIES LABELS ${layer} DISCOVERY_TIMEOUT 60)
+        PROPERTIES LABELS ${layer} ENVIRONMENT OMP_NUM_THREADS=1 DISCOVERY_TIMEOUT 60)
       gtest_discover_tests(swesph_${layer}_tests TEST_FILTER "Qgis.*"
-        PROPERTIES LABELS qgis DISCOVERY_TIMEOUT 60)
+        PROPERTIES LABELS qgis ENVIRONMENT OMP_NUM_THREADS=1 DISCOVERY_TIMEOUT 60)
     else()
-      gtest_discover_tests(swesph_${layer}_tests PROPERTIES LABELS ${layer} DISCOVERY_TIMEOUT 60)
+      gtest_discover_tests(swesph_${layer}_tests PROPERTIES LABELS ${layer} ENVIRONMENT OMP_NUM_THREADS=1 DISCOVERY_TIMEOUT 60)
     endif()
   endif()
 endforeach()

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <functional>
 
+#include "core/output_schedule.hpp"
 #include "core/simulation.hpp"
 #include "core/steady_state.hpp"
 #include "output/flood_envelope.hpp"
@@ -129,29 +130,6 @@ struct ChannelPlacement {
   }
 };
 
-// Record times: the listed ones, every interval from t = 0, and the end; sorted, without repeats.
-std::vector<double> record_times(const Scene& scene) {
-  std::vector<double> times = scene.output.times_s;
-  if (scene.output.interval_s > 0.0) {
-    for (long long k = 0;; ++k) {
-      const double t = static_cast<double>(k) * scene.output.interval_s;
-      if (t > scene.duration_s * (1.0 + 1e-12)) break;
-      times.push_back(std::min(t, scene.duration_s));
-    }
-  }
-  times.push_back(scene.duration_s);
-  std::sort(times.begin(), times.end());
-  times.erase(std::unique(times.begin(), times.end()), times.end());
-  return times;
-}
-
-// A sampling clock: due at 0, interval, 2 interval, ... (computed by multiplication, so no drift).
-struct SampleClock {
-  double interval_s = 0.0;
-  long long taken = 0;
-  double next_s() const { return static_cast<double>(taken) * interval_s; }
-};
-
 }  // namespace
 
 RunReport run_scene(const Scene& scene, const RunOptions& options) {
@@ -160,6 +138,15 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
   // Refuse before anything is simulated or written: one existing output keeps every file untouched.
   for (const auto& path : {std::optional(paths.profile), paths.stations, paths.envelope, paths.particles})
     if (path) refuse_existing_output(*path, options.overwrite);
+  const std::vector<double> times = record_times(scene);
+  if (options.overwrite) {
+    // An earlier run's companions would sit beside this run's files as if they were its own (an old envelope
+    // beside a killed run's partial files, gauges this case no longer has): --overwrite replaces the whole set.
+    for (const char* suffix : {"stations", "envelope", "particles"}) {
+      std::error_code ignored;
+      std::filesystem::remove(companion_path(options.output, suffix), ignored);
+    }
+  }
   Simulation sim(scene);
   const SceneReference ref = reference_for(scene);
   // The step's exact solution depends on the closure across the step: energy is the reference, the
@@ -194,12 +181,14 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
     layout.centreline_y_m = {0.0, 0.0};
   }
   layout.fields = scene.output.fields;
+  for (const double x : chainage) layout.bed_elevation_m.push_back(sim.bathymetry().elevation_m(x));
   OutputMetadata metadata;
   metadata.scene_name = scene.name;
   metadata.case_file = scene.source_file;
   metadata.case_file_sha256 = scene.source_sha256;
   metadata.overrides = scene.overrides;
   metadata.time_units = "seconds since " + scene.output.start_time;
+  metadata.per_unit_width = scene.channel.section == SectionType::UnitWidth;
   const WriterSettings settings{scene.output.deflate_level, scene.output.significant_digits, scene.output.sync_every};
   ProfileWriter writer(paths.profile, layout, metadata, settings, options.overwrite);
 
@@ -234,19 +223,19 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
   if (scene.stations) {
     station_writer.emplace(*paths.stations, stations, &station_places, define_crs, metadata, settings,
                            options.overwrite);
-    station_clock = SampleClock{scene.stations->interval_s};
+    station_clock.emplace(scene.stations->interval_s);
   }
   std::optional<FloodEnvelope> node_envelope, station_envelope;
   if (scene.envelope) {
     node_envelope.emplace(chainage.size(), scene.envelope->arrival_depth_m);
     if (scene.stations) station_envelope.emplace(stations.size(), scene.envelope->arrival_depth_m);
-    envelope_clock = SampleClock{scene.envelope->interval_s};
+    envelope_clock.emplace(scene.envelope->interval_s);
   }
   std::optional<ParticleTrajectoryWriter> particle_writer;
   long long next_particle_id = 1;
   if (scene.output.particle_interval_s) {
     particle_writer.emplace(*paths.particles, metadata, settings, options.overwrite);
-    particle_clock = SampleClock{*scene.output.particle_interval_s};
+    particle_clock.emplace(*scene.output.particle_interval_s);
     // Ids live in a registered column, so they follow the particles through sorting and removal; an entrant from
     // an open end arrives with id 0 and is numbered at the next snapshot.
     sim.particles().register_column("particle_id");
@@ -267,43 +256,53 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
                                                  .volume = span_of(p.volume),
                                                  .bed_elevation_m = span_of(p.bed_elevation_m)});
   };
+  // Samples are taken at the current state when due: at t = 0, after every step, and (final) at the last record,
+  // so that the end of the run is always sampled. They never shorten a step.
+  const auto take_due_samples = [&](bool final) {
+    const double now = sim.time_s();
+    const auto take = [&](std::optional<SampleClock>& clock, const auto& sample) {
+      if (!clock) return;
+      if (clock->due(now) || (final && (!clock->taken_any() || clock->last_taken_s() < now))) {
+        sample();
+        clock->take(now);
+      }
+    };
+    take(station_clock, [&] { station_writer->write_record(now, fields_at(station_chainage)); });
+    take(envelope_clock, [&] {
+      node_envelope->add(now, grid_now());
+      if (station_envelope) station_envelope->add(now, fields_at(station_chainage));
+    });
+    take(particle_clock, write_particles);
+  };
+  const auto on_step = [&](const Simulation&) { take_due_samples(false); };
 
-  // With [steady], the run samples the grid every window / 20 and stops at the first steady window: that
-  // record is the last.
+  // With [steady], the run samples the grid every window / 20 (landing on those times, as it always has) and
+  // stops at the first steady window: that record is the last.
   std::optional<SteadyStateMonitor> monitor;
   std::optional<SampleClock> steady_clock;
   if (scene.steady) {
     monitor.emplace(*scene.steady, chainage.size());
-    steady_clock = SampleClock{monitor->sample_interval_s(), 1};  // the first sample after one interval
+    steady_clock.emplace(monitor->sample_interval_s(), 1);  // the first sample after one interval
   }
 
-  const std::vector<double> times = record_times(scene);
   std::size_t next_record = 0;
   try {
+    take_due_samples(false);
     while (next_record < times.size()) {
-      double next = times[next_record];
-      for (const auto& clock : {station_clock, envelope_clock, particle_clock, steady_clock})
-        if (clock) next = std::min(next, clock->next_s());
-      if (next > sim.time_s()) sim.advance_to(next);
+      const double next = steady_clock ? std::min(times[next_record], steady_clock->next_s()) : times[next_record];
+      if (next > sim.time_s()) sim.advance_to(next, on_step);
       const double now = sim.time_s();
-      const auto due = [now](std::optional<SampleClock>& clock) {
-        if (!clock || clock->next_s() > now) return false;
-        ++clock->taken;
-        return true;
-      };
-      if (due(station_clock)) station_writer->write_record(now, fields_at(station_chainage));
-      if (due(envelope_clock)) {
-        node_envelope->add(now, grid_now());
-        if (station_envelope) station_envelope->add(now, fields_at(station_chainage));
+      if (steady_clock && steady_clock->due(now)) {
+        monitor->add_sample(now, grid_now());
+        steady_clock->take(now);
       }
-      if (due(particle_clock)) write_particles();
-      if (due(steady_clock)) monitor->add_sample(now, grid_now());
       const bool steady_now = monitor && monitor->steady();
       if (times[next_record] > now && !steady_now) continue;
       ++next_record;
+      const bool last = next_record == times.size() || steady_now;
+      if (last) take_due_samples(true);
       const ProfileFields grid = grid_now();
       writer.write_record(now, grid, {sim.ledger().current, sim.ledger().inflow(), sim.ledger().outflow()});
-      const bool last = next_record == times.size() || steady_now;
       // A steady solution describes the end of the run only.
       RecordReport record;
       record.time_s = now;
@@ -318,15 +317,19 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
     writer.write_steady_means(means.water_depth_m, means.velocity_m_per_s, means.discharge_m3_per_s, means.start_s,
                               means.end_s);
   }
+  // Every file says how the run ended, so that a failed run's files cannot pass for a finished run's.
+  metadata.run_status = report.failure ? "failed: " + *report.failure : std::string("complete");
   if (station_writer) station_writer->close();
   if (particle_writer) particle_writer->close();
+  writer.close();
+  for (const auto& path : {std::optional(paths.profile), paths.stations, paths.particles})
+    if (path) stamp_run_status(*path, metadata.run_status);
   if (node_envelope) {
     write_envelope_file(*paths.envelope, chainage, *node_envelope, stations,
                         station_envelope ? &*station_envelope : nullptr,
                         {&layout.nodes, stations.empty() ? nullptr : &station_places, define_crs}, metadata, settings,
                         options.overwrite);
   }
-  writer.close();
 
   const ParticleSet& p = sim.particles();
   report.final_particles = p.size();

@@ -107,7 +107,8 @@ NeighbourCloud Simulation::neighbour_cloud() const {
 }
 
 void Simulation::compute_rates() {
-  NeighbourCloud cloud = build_neighbour_cloud(particles_, walls());
+  NeighbourCloud& cloud = cloud_;
+  build_neighbour_cloud(particles_, walls(), cloud);
   // The surface-datum and difference forms need the depth of a flat surface to be exact: the
   // bed-coupled summation (wetted_area_summation.hpp). The bed-gradient form is the textbook plain sum.
   const bool bed_coupled =

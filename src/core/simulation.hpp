@@ -93,6 +93,7 @@ class Simulation {
   std::optional<ManningFriction> friction_;  // absent: frictionless, nothing built
   SummationSettings summation_;
   ParticleSet particles_;
+  NeighbourCloud cloud_;  // rebuilt every step by compute_rates(); kept so that its memory is reused
   std::optional<OpenEndBuffer> left_buffer_, right_buffer_;
   double left_incoming_invariant_ = 0.0, right_incoming_invariant_ = 0.0;  // R_in at t = 0, for free ends
   double time_s_ = 0.0;

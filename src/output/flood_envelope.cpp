@@ -114,7 +114,10 @@ std::vector<VariableId> define_envelope_fields(NetcdfFile& file, std::string_vie
     const std::string name = fmt::format("{}{}", prefix, field.name);
     VariableId variable;
     if (field.units != nullptr) {
-      variable = define_float_field(file, name, std::array{dimension}, {}, settings);
+      // Elevations are never quantised to significant digits (3 digits would store 250.37 m as 250 m).
+      WriterSettings field_settings = settings;
+      if (name.find("elevation") != std::string::npos) field_settings.significant_digits = 0;
+      variable = define_float_field(file, name, std::array{dimension}, {}, field_settings);
       file.put_attribute(variable, "units", field.units);
     } else {
       // Times stay exact (no quantisation) and carry the time units, so that readers decode them to dates.

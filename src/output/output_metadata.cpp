@@ -46,6 +46,14 @@ std::vector<double> with_fill_values(std::span<const double> values) {
   return filled;
 }
 
+void stamp_run_status(const std::filesystem::path& path, std::string_view status) {
+  NetcdfFile file = NetcdfFile::open(path, NetcdfFile::OpenMode::ReadWrite);
+  file.redefine();
+  file.put_attribute(global_attributes, "run_status", ascii_only(status));
+  file.end_definitions();
+  file.close();
+}
+
 std::string_view swesph_version_text() {
 #ifdef SWESPH_VERSION
   return "swesph " SWESPH_VERSION;
@@ -77,6 +85,8 @@ void write_global_attributes(NetcdfFile& file, const OutputMetadata& metadata, s
                      "CF conventions 1.8: https://cfconventions.org; UGRID 1.0: https://ugrid-conventions.github.io");
   file.put_attribute(global_attributes, "scene_name", ascii_only(scene));
   if (!feature_type.empty()) file.put_attribute(global_attributes, "featureType", feature_type);
+  if (!metadata.run_status.empty())
+    file.put_attribute(global_attributes, "run_status", ascii_only(metadata.run_status));
 }
 
 VariableId define_float_field(NetcdfFile& file, std::string_view name, std::span<const DimensionId> dimensions,

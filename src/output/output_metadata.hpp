@@ -18,6 +18,8 @@ struct OutputMetadata {
   std::vector<std::string> overrides;  // --set overrides applied on top of the case file, as typed
   std::string history;                 // empty: one line with the creation time (UTC) and the swesph version
   std::string time_units = "seconds since 1970-01-01 00:00:00";  // CF time units: "seconds since <scene start>"
+  bool per_unit_width = false;  // a unit-width channel: discharge in m2 s-1 and volumes in m2, per metre of width
+  std::string run_status;       // empty: still running; "complete" or "failed: <diagnosis>" when the run ends
 };
 
 struct WriterSettings {
@@ -34,6 +36,10 @@ void refuse_existing_output(const std::filesystem::path& path, bool overwrite);
 NetcdfFile create_output_file(const std::filesystem::path& path, bool overwrite);
 // The values with NaN replaced by field_fill_value (declared below), as float fields store missing values.
 std::vector<double> with_fill_values(std::span<const double> values);
+
+// Adds the global attribute run_status ("complete", or "failed: ..." with the diagnosis) to a closed output file,
+// so that a reader can tell a finished run's files from a failed one's.
+void stamp_run_status(const std::filesystem::path& path, std::string_view status);
 
 // "swesph <version>"
 std::string_view swesph_version_text();

@@ -13,6 +13,8 @@
 #include <unordered_set>
 #include <vector>
 
+#include "output/field_catalogue.hpp"
+
 namespace swesph {
 
 namespace {
@@ -123,10 +125,11 @@ void ParticleTrajectoryWriter::define_variables(const OutputMetadata& metadata, 
   volume_variable_ = define_exact_variable("volume", NC_DOUBLE, obs);
   file_.define_fill_value(volume_variable_, static_cast<double>(field_fill_value));
   file_.put_attribute(volume_variable_, "long_name", "particle water volume");
-  file_.put_attribute(volume_variable_, "units", "m3");
-  file_.put_attribute(volume_variable_, "comment", "m2 (per metre of width) for a unit-width channel");
+  file_.put_attribute(volume_variable_, "units", volume_units(metadata.per_unit_width));
 
-  bed_variable_ = define_float_field(file_, "bed_elevation", obs_dimension, chunk, settings);
+  WriterSettings exact = settings;  // elevations are never quantised to significant digits
+  exact.significant_digits = 0;
+  bed_variable_ = define_float_field(file_, "bed_elevation", obs_dimension, chunk, exact);
   file_.put_attribute(bed_variable_, "standard_name", "ground_level_altitude");
   file_.put_attribute(bed_variable_, "long_name", "bed elevation at the particle");
   file_.put_attribute(bed_variable_, "units", "m");

@@ -10,43 +10,11 @@
 #include <cmath>
 #include <system_error>
 
+#include "output/field_catalogue.hpp"
+
 namespace swesph {
 
 namespace {
-
-// One (time, chainage) float field of the file and the ProfileFields column it is written from.
-struct RecordField {
-  ProfileField field;
-  const char* name;
-  const char* standard_name;  // nullptr: CF has none
-  const char* long_name;
-  const char* units;
-  const char* cell_methods;
-  const char* comment;  // nullptr: none
-  std::vector<double> ProfileFields::*values;
-};
-
-// Names and standard names from data/DESIGN.md section 6, checked against the CF standard name table v83
-// (data/cf_standard_names_used.txt lists them with the table version; a unit test checks them against the table).
-const std::array<RecordField, 5> float_fields{{
-    {ProfileField::WaterDepth, "water_depth", "sea_floor_depth_below_sea_surface", "water depth", "m", "time: point",
-     nullptr, &ProfileFields::water_depth_m},
-    {ProfileField::WaterSurfaceElevation, "water_surface_elevation", "water_surface_height_above_reference_datum",
-     "water surface elevation", "m", "time: point", nullptr, &ProfileFields::water_surface_elevation_m},
-    {ProfileField::Velocity, "velocity", "sea_water_x_velocity", "depth-averaged velocity along the channel", "m s-1",
-     "time: point depth: mean", "positive downstream (in the direction of increasing chainage)",
-     &ProfileFields::velocity_m_per_s},
-    {ProfileField::Discharge, "discharge", "water_volume_transport_in_river_channel", "discharge", "m3 s-1",
-     "time: point", nullptr, &ProfileFields::discharge_m3_per_s},
-    {ProfileField::FroudeNumber, "froude_number", nullptr, "Froude number |u| / sqrt(g d)", "1", "time: point",
-     "above 1 supercritical, below 1 subcritical", &ProfileFields::froude_number},
-}};
-
-const RecordField* float_field(ProfileField field) {
-  for (const RecordField& entry : float_fields)
-    if (entry.field == field) return &entry;
-  return nullptr;  // ProfileField::Wet: a byte flag
-}
 
 // Checks the arguments before anything touches the disk, so a rejected call leaves no half-written file.
 NetcdfFile create_profile_file(const std::filesystem::path& path, const ProfileLayout& layout, bool overwrite) {
@@ -61,6 +29,10 @@ NetcdfFile create_profile_file(const std::filesystem::path& path, const ProfileL
           "after {} m",
           path.string(), i, chainage_m[i], chainage_m[i - 1]));
     }
+  }
+  if (layout.bed_elevation_m.size() != chainage_m.size()) {
+    throw OutputError(fmt::format("profile file '{}': writer bug: {} bed elevations for {} chainage points",
+                                  path.string(), layout.bed_elevation_m.size(), chainage_m.size()));
   }
   const PlacedPoints& nodes = layout.nodes;
   const bool lon_lat_ok =
@@ -85,6 +57,7 @@ ProfileLayout ProfileLayout::straight(std::span<const double> chainage_m) {
   layout.chainage_m.assign(chainage_m.begin(), chainage_m.end());
   layout.nodes.x_m = layout.chainage_m;
   layout.nodes.y_m.assign(chainage_m.size(), 0.0);
+  layout.bed_elevation_m.assign(chainage_m.size(), 0.0);
   const double first = chainage_m.empty() ? 0.0 : chainage_m.front();
   const double last = chainage_m.empty() ? 0.0 : chainage_m.back();
   layout.centreline_x_m = {first, last > first ? last : first + 1.0};
@@ -113,6 +86,7 @@ ProfileWriter::ProfileWriter(const std::filesystem::path& path, ProfileLayout la
 
   // The time-independent part: coordinates, mesh and centreline.
   file_.put_values(file_.variable("chainage"), layout_.chainage_m);
+  file_.put_values(bed_variable_, with_fill_values(layout_.bed_elevation_m));
   file_.put_values(file_.variable("mesh1d_node_x"), layout_.nodes.x_m);
   file_.put_values(file_.variable("mesh1d_node_y"), layout_.nodes.y_m);
   if (layout_.crs) {
@@ -243,7 +217,10 @@ void ProfileWriter::define_field_variables() {
 
   // The bed does not change during a run (the Exner bed update is off), so it is stored once, over chainage.
   // mesh1d_node_z: the name QGIS shows as the bed elevation of a UGRID mesh.
-  bed_variable_ = define_float_field(file_, "mesh1d_node_z", std::array{chainage_dimension_}, {}, settings_);
+  // Elevations are never quantised to significant digits: 3 digits would store a 250.37 m surface as 250 m.
+  WriterSettings exact = settings_;
+  exact.significant_digits = 0;
+  bed_variable_ = define_float_field(file_, "mesh1d_node_z", std::array{chainage_dimension_}, {}, exact);
   file_.put_attribute(bed_variable_, "standard_name", "ground_level_altitude");
   file_.put_attribute(bed_variable_, "long_name", "channel bed elevation");
   file_.put_attribute(bed_variable_, "units", "m");
@@ -252,14 +229,14 @@ void ProfileWriter::define_field_variables() {
 
   field_variables_.clear();
   for (const ProfileField field : layout_.fields) {
-    const RecordField* entry = float_field(field);
-    if (entry == nullptr) {
+    const FieldDescription entry = describe_field(field, metadata_.per_unit_width);
+    if (entry.values == nullptr) {
       // No _FillValue on the flag: every node is either wet or dry, and a fill attribute would make xarray decode
       // the flag to float with NaN. CF gives it no standard name; units "1" marks it dimensionless.
       const VariableId wet = file_.define_variable("wet", NC_BYTE, record_dimensions);
       file_.define_chunking(wet, record_chunk);
       if (settings_.deflate_level > 0) file_.define_compression(wet, /*shuffle=*/true, settings_.deflate_level);
-      file_.put_attribute(wet, "long_name", "wet/dry state");
+      file_.put_attribute(wet, "long_name", entry.long_name);
       file_.put_attribute(wet, "units", "1");
       file_.put_attribute(wet, "flag_values", std::array<signed char, 2>{0, 1});
       file_.put_attribute(wet, "flag_meanings", "dry wet");
@@ -267,12 +244,13 @@ void ProfileWriter::define_field_variables() {
       field_variables_.push_back(wet);
       continue;
     }
-    const VariableId variable = define_float_field(file_, entry->name, record_dimensions, record_chunk, settings_);
-    if (entry->standard_name != nullptr) file_.put_attribute(variable, "standard_name", entry->standard_name);
-    file_.put_attribute(variable, "long_name", entry->long_name);
-    file_.put_attribute(variable, "units", entry->units);
-    file_.put_attribute(variable, "cell_methods", entry->cell_methods);
-    if (entry->comment != nullptr) file_.put_attribute(variable, "comment", entry->comment);
+    const VariableId variable =
+        define_float_field(file_, entry.name, record_dimensions, record_chunk, entry.elevation ? exact : settings_);
+    if (!entry.standard_name.empty()) file_.put_attribute(variable, "standard_name", entry.standard_name);
+    file_.put_attribute(variable, "long_name", entry.long_name);
+    file_.put_attribute(variable, "units", entry.units);
+    file_.put_attribute(variable, "cell_methods", entry.cell_methods);
+    if (!entry.comment.empty()) file_.put_attribute(variable, "comment", entry.comment);
     put_node_attributes(variable);
     field_variables_.push_back(variable);
   }
@@ -296,8 +274,7 @@ void ProfileWriter::define_field_variables() {
   for (const auto& [name, long_name] : ledger) {
     const VariableId variable = file_.define_variable(name, NC_DOUBLE, std::array{time_dimension_});
     file_.put_attribute(variable, "long_name", long_name);
-    file_.put_attribute(variable, "units", "m3");
-    file_.put_attribute(variable, "comment", "m2 (per metre of width) for a unit-width channel");
+    file_.put_attribute(variable, "units", volume_units(metadata_.per_unit_width));
     volume_variables_.push_back(variable);
   }
 }
@@ -313,13 +290,9 @@ void ProfileWriter::check_record(double time_s, const ProfileFields& fields,
     }
   };
   for (const ProfileField field : layout_.fields) {
-    const RecordField* entry = float_field(field);
-    if (entry != nullptr)
-      check_length((fields.*entry->values).size(), entry->name);
-    else
-      check_length(fields.wet.size(), "wet");
+    const FieldDescription entry = describe_field(field, metadata_.per_unit_width);
+    check_length(entry.values != nullptr ? (fields.*entry.values).size() : fields.wet.size(), entry.name);
   }
-  check_length(fields.bed_elevation_m.size(), "mesh1d_node_z");
   if (extra.size() != layout_.extra_fields.size()) {
     throw OutputError(fmt::format("profile file '{}': record has {} module fields, the file has {}",
                                   file_.path().string(), extra.size(), layout_.extra_fields.size()));
@@ -332,13 +305,14 @@ void ProfileWriter::check_record(double time_s, const ProfileFields& fields,
                     "the previous record's {} s",
                     file_.path().string(), time_s, last_time_s_));
   }
-  if (records_written_ > 0) {
+  if (!fields.bed_elevation_m.empty()) {  // the bed is written once, from the layout; a record may not move it
+    check_length(fields.bed_elevation_m.size(), "mesh1d_node_z");
     for (std::size_t i = 0; i < chainage_count_; ++i) {
-      if (!same_value(fields.bed_elevation_m[i], written_bed_elevation_m_[i])) {
+      if (!same_value(fields.bed_elevation_m[i], layout_.bed_elevation_m[i])) {
         throw OutputError(fmt::format(
             "profile file '{}', variable 'mesh1d_node_z': bed elevation at point {} changed from {} m to {} m, "
             "but this writer stores a time-independent bed (a moving bed needs a (time, chainage) variable)",
-            file_.path().string(), i, written_bed_elevation_m_[i], fields.bed_elevation_m[i]));
+            file_.path().string(), i, layout_.bed_elevation_m[i], fields.bed_elevation_m[i]));
       }
     }
   }
@@ -372,13 +346,13 @@ void ProfileWriter::write_steady_means(std::span<const double> depth_m, std::spa
        depth_m},
       {"steady_velocity", "sea_water_x_velocity", "depth-averaged velocity, mean over the steady window", "m s-1",
        velocity_m_per_s},
-      {"steady_discharge", "water_volume_transport_in_river_channel", "discharge, mean over the steady window",
-       "m3 s-1", discharge_m3_per_s},
+      {"steady_discharge", metadata_.per_unit_width ? "" : "water_volume_transport_in_river_channel",
+       "discharge, mean over the steady window", metadata_.per_unit_width ? "m2 s-1" : "m3 s-1", discharge_m3_per_s},
   }};
   std::vector<VariableId> variables;
   for (const Mean& mean : means) {
     const VariableId variable = define_float_field(file_, mean.name, std::array{chainage_dimension_}, {}, settings_);
-    file_.put_attribute(variable, "standard_name", mean.standard_name);
+    if (mean.standard_name[0] != '\0') file_.put_attribute(variable, "standard_name", mean.standard_name);
     file_.put_attribute(variable, "long_name", mean.long_name);
     file_.put_attribute(variable, "units", mean.units);
     file_.put_attribute(variable, "cell_methods", "steady_time: mean");
@@ -406,14 +380,10 @@ void ProfileWriter::write_record(double time_s, const ProfileFields& fields, con
 
   // Time first: if a kill lands mid-record, the partial record has a valid time and fill-valued (NaN) fields.
   file_.put_slice(time_variable_, time_start, time_count, std::span<const double>(&time_s, 1));
-  if (records_written_ == 0) {
-    file_.put_values(bed_variable_, with_fill_values(fields.bed_elevation_m));
-    written_bed_elevation_m_ = fields.bed_elevation_m;
-  }
   for (std::size_t k = 0; k < layout_.fields.size(); ++k) {
-    const RecordField* entry = float_field(layout_.fields[k]);
-    if (entry != nullptr)
-      file_.put_slice(field_variables_[k], start, count, with_fill_values(fields.*entry->values));
+    const FieldDescription entry = describe_field(layout_.fields[k], metadata_.per_unit_width);
+    if (entry.values != nullptr)
+      file_.put_slice(field_variables_[k], start, count, with_fill_values(fields.*entry.values));
     else
       file_.put_slice(field_variables_[k], start, count, fields.wet);
   }

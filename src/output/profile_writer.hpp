@@ -39,8 +39,9 @@ struct ExtraField {
 
 // What the file holds and where it lies.
 struct ProfileLayout {
-  std::vector<double> chainage_m;  // output nodes, strictly increasing
-  PlacedPoints nodes;              // node x / y (and lon / lat with a CRS), one per chainage
+  std::vector<double> chainage_m;       // output nodes, strictly increasing
+  std::vector<double> bed_elevation_m;  // at the nodes (m), written with the header: a bed even with no records
+  PlacedPoints nodes;                   // node x / y (and lon / lat with a CRS), one per chainage
   std::optional<CoordinateReferenceSystem> crs;
   std::vector<double> centreline_x_m, centreline_y_m;  // the centreline's vertices
   std::vector<ProfileField> fields{ProfileField::WaterDepth,   ProfileField::WaterSurfaceElevation,
@@ -60,8 +61,8 @@ class ProfileWriter {
                 const WriterSettings& settings, bool overwrite);
 
   // Appends one record. time_s: seconds since the scene start, strictly increasing. Every chosen field must have
-  // one value per chainage point (unchosen ones may be empty); extra_values one vector per extra field. NaN values
-  // are written as _FillValue.
+  // one value per chainage point (unchosen ones may be empty); fields.bed_elevation_m, if given, must equal the
+  // layout's bed; extra_values one vector per extra field. NaN values are written as _FillValue.
   void write_record(double time_s, const ProfileFields& fields, const VolumeRecord& volumes = {},
                     std::span<const std::vector<double>> extra_values = {});
 
@@ -89,10 +90,9 @@ class ProfileWriter {
   std::size_t chainage_count_ = 0;
   DimensionId time_dimension_, chainage_dimension_;
   VariableId time_variable_, bed_variable_;
-  std::vector<VariableId> field_variables_;      // one per layout_.fields entry
-  std::vector<VariableId> extra_variables_;      // one per layout_.extra_fields entry
-  std::vector<VariableId> volume_variables_;     // water_volume, cumulative_inflow_volume, cumulative_outflow_volume
-  std::vector<double> written_bed_elevation_m_;  // the time-independent bed, as written with the first record
+  std::vector<VariableId> field_variables_;   // one per layout_.fields entry
+  std::vector<VariableId> extra_variables_;   // one per layout_.extra_fields entry
+  std::vector<VariableId> volume_variables_;  // water_volume, cumulative_inflow_volume, cumulative_outflow_volume
   std::size_t records_written_ = 0;
   double last_time_s_ = 0.0;
 };

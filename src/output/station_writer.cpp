@@ -15,33 +15,15 @@
 #include <set>
 #include <system_error>
 
+#include "output/field_catalogue.hpp"
+
 namespace swesph {
 
 namespace {
 
-// One (time, station) float field of the file and the ProfileFields column it is written from. Names, standard
-// names and cell methods as in the profile file (profile_writer.cpp), so that both files read alike.
-struct StationField {
-  const char* name;
-  const char* standard_name;
-  const char* long_name;
-  const char* units;
-  const char* cell_methods;
-  const char* comment;  // nullptr: none
-  std::vector<double> ProfileFields::*values;
-};
-
-const std::array<StationField, 4> station_fields{{
-    {"water_depth", "sea_floor_depth_below_sea_surface", "water depth", "m", "time: point", nullptr,
-     &ProfileFields::water_depth_m},
-    {"water_surface_elevation", "water_surface_height_above_reference_datum", "water surface elevation", "m",
-     "time: point", nullptr, &ProfileFields::water_surface_elevation_m},
-    {"velocity", "sea_water_x_velocity", "depth-averaged velocity along the channel", "m s-1",
-     "time: point depth: mean", "positive downstream (in the direction of increasing chainage)",
-     &ProfileFields::velocity_m_per_s},
-    {"discharge", "water_volume_transport_in_river_channel", "discharge", "m3 s-1", "time: point", nullptr,
-     &ProfileFields::discharge_m3_per_s},
-}};
+// The station fields, described as in the profile file (output/field_catalogue.hpp), so that both files read alike.
+constexpr std::array<ProfileField, 4> station_fields{ProfileField::WaterDepth, ProfileField::WaterSurfaceElevation,
+                                                     ProfileField::Velocity, ProfileField::Discharge};
 
 // Names an extra field may not take: the file's own variables and dimensions.
 const std::set<std::string, std::less<>> reserved_names{
@@ -316,11 +298,15 @@ void StationWriter::define_header(std::span<const Station> stations, const Place
   const std::array record_dimensions{time_dimension, station_dimension};
   const std::array record_chunk{time_chunk_length_, station_count_};
   field_variables_.clear();
-  for (const StationField& field : station_fields) {
-    const VariableId variable = define_float_field(file_, field.name, record_dimensions, record_chunk, settings_);
+  WriterSettings exact = settings_;  // elevations are never quantised to significant digits
+  exact.significant_digits = 0;
+  for (const ProfileField station_field : station_fields) {
+    const FieldDescription field = describe_field(station_field, metadata.per_unit_width);
+    const VariableId variable =
+        define_float_field(file_, field.name, record_dimensions, record_chunk, field.elevation ? exact : settings_);
     put_field_attributes(file_, variable, field.standard_name, field.long_name, field.units, field.cell_methods,
                          coordinates, grid_mapping);
-    if (field.comment != nullptr) file_.put_attribute(variable, "comment", field.comment);
+    if (!field.comment.empty()) file_.put_attribute(variable, "comment", field.comment);
     field_variables_.push_back(variable);
   }
 
@@ -378,7 +364,10 @@ void StationWriter::check_record(double time_s, const ProfileFields& at_stations
       }
     }
   };
-  for (const StationField& field : station_fields) check_values(at_stations.*field.values, field.name);
+  for (const ProfileField station_field : station_fields) {
+    const FieldDescription field = describe_field(station_field, false);
+    check_values(at_stations.*field.values, field.name);
+  }
 
   if (at_stations.wet.size() != station_count_) {
     throw OutputError(fmt::format("station file '{}', variable 'wet': record has {} values, the file has {} stations",
@@ -415,7 +404,8 @@ void StationWriter::write_record(double time_s, const ProfileFields& at_stations
   // Time first: if a kill lands mid-record, the partial record has a valid time and fill-valued fields.
   file_.put_slice(time_variable_, time_start, time_count, std::span<const double>(&time_s, 1));
   for (std::size_t k = 0; k < station_fields.size(); ++k) {
-    file_.put_slice(field_variables_[k], start, count, with_fill_values(at_stations.*station_fields[k].values));
+    const FieldDescription field = describe_field(station_fields[k], false);
+    file_.put_slice(field_variables_[k], start, count, with_fill_values(at_stations.*field.values));
   }
   file_.put_slice(wet_variable_, start, count, at_stations.wet);
   for (std::size_t e = 0; e < extra_values.size(); ++e) {

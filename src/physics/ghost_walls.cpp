@@ -29,6 +29,12 @@ std::vector<std::size_t> ghost_sources(const ParticleSet& p, Distance distance_t
 }  // namespace
 
 NeighbourCloud build_neighbour_cloud(const ParticleSet& p, const WallSet& walls) {
+  NeighbourCloud cloud;
+  build_neighbour_cloud(p, walls, cloud);
+  return cloud;
+}
+
+void build_neighbour_cloud(const ParticleSet& p, const WallSet& walls, NeighbourCloud& c) {
   const auto x = [&](std::size_t i) { return p.position_m[static_cast<Eigen::Index>(i)]; };
   std::vector<std::size_t> left, right;
   const auto ghosted = [](EndGhosts e) { return e == EndGhosts::Mirror || e == EndGhosts::Extend; };
@@ -38,7 +44,12 @@ NeighbourCloud build_neighbour_cloud(const ParticleSet& p, const WallSet& walls)
     return p.volume[static_cast<Eigen::Index>(i)] / p.wetted_area[static_cast<Eigen::Index>(i)];
   };
 
-  NeighbourCloud c;
+  // Emptied, not freed: a cloud rebuilt every step keeps its memory (at 1e6 particles, memory returned to the system
+  // and faulted in again each step made the step 4x slower per particle).
+  for (auto* field : {&c.position_m, &c.velocity_m_per_s, &c.volume, &c.wetted_area, &c.depth_m, &c.smoothing_length_m,
+                      &c.grad_h_omega, &c.bed_elevation_m, &c.velocity_sign})
+    field->clear();
+  c.source.clear();
   const std::size_t n = p.size();
   const auto buffer_size = [](EndGhosts e, const ParticleSet* b) { return e == EndGhosts::Buffer ? b->size() : 0; };
   const std::size_t total = left.size() + n + right.size() + buffer_size(walls.left, walls.left_buffer) +
@@ -90,7 +101,7 @@ NeighbourCloud build_neighbour_cloud(const ParticleSet& p, const WallSet& walls)
     const double shift = x(right.back()) - x(right.front()) + length_of(right.back());
     for (std::size_t s : right) add(s, x(s) + shift, 1.0);
   }
-  if (buffer_blocks.empty()) return c;  // the ghosts' fields come with refresh_ghost_fields()
+  if (buffer_blocks.empty()) return;  // the ghosts' fields come with refresh_ghost_fields()
   const auto copy = [&](std::vector<double>& out, const Eigen::ArrayXd ParticleSet::*column) {
     out.assign(c.size(), 0.0);
     for (const BufferBlock& block : buffer_blocks) {
@@ -104,7 +115,6 @@ NeighbourCloud build_neighbour_cloud(const ParticleSet& p, const WallSet& walls)
   copy(c.smoothing_length_m, &ParticleSet::smoothing_length_m);
   copy(c.grad_h_omega, &ParticleSet::grad_h_omega);
   copy(c.bed_elevation_m, &ParticleSet::bed_elevation_m);
-  return c;
 }
 
 void refresh_ghost_fields(NeighbourCloud& c, const ParticleSet& p) {

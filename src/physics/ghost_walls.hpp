@@ -46,6 +46,8 @@ struct WallSet {
 // summation; call refresh_ghost_fields() after the depths are known to copy the rest to the ghosts
 // (buffer entries keep the fields they were built with).
 NeighbourCloud build_neighbour_cloud(const ParticleSet& particles, const WallSet& walls);
+// The same, into an existing cloud whose memory is reused (the solver rebuilds one every step).
+void build_neighbour_cloud(const ParticleSet& particles, const WallSet& walls, NeighbourCloud& cloud);
 void refresh_ghost_fields(NeighbourCloud& cloud, const ParticleSet& particles);
 
 }  // namespace swesph

@@ -16,7 +16,22 @@ void accelerations(K kernel, ParticleSet& p, const NeighbourCloud& c, const Cros
   const double g = terms.gravity_m_per_s2;
   const std::size_t n = c.size();
   // Per cloud entry: P/(Omega A^2), 1/smoothing length, the surface, and the wave speed the viscosity needs.
-  std::vector<double> pressure_factor(n), wave_speed(n), inverse_length(n), surface(n), spacing(n);
+  // Scratch kept between calls (this runs every step): no allocation once it has grown. Per calling thread; the
+  // references below are what the OpenMP threads share (a thread_local named inside the parallel loops would be
+  // each worker's own, empty, copy).
+  struct Scratch {
+    std::vector<double> pressure_factor, wave_speed, inverse_length, surface, spacing;
+    std::vector<IndexRange> ranges;
+  };
+  thread_local Scratch scratch;
+  std::vector<double>& pressure_factor = scratch.pressure_factor;
+  std::vector<double>& wave_speed = scratch.wave_speed;
+  std::vector<double>& inverse_length = scratch.inverse_length;
+  std::vector<double>& surface = scratch.surface;
+  std::vector<double>& spacing = scratch.spacing;
+  for (auto* column : {&pressure_factor, &wave_speed, &inverse_length, &surface, &spacing}) column->resize(n);
+    // Per-particle gathers: every result is the same for any number of threads.
+#pragma omp parallel for schedule(static) if (n > kParallelFrom)
   for (std::size_t j = 0; j < n; ++j) {
     const double area = c.wetted_area[j];
     const double depth = c.depth_m[j];
@@ -26,11 +41,13 @@ void accelerations(K kernel, ParticleSet& p, const NeighbourCloud& c, const Cros
     surface[j] = depth + c.bed_elevation_m[j];
     spacing[j] = c.volume[j] / area;  // V_j / A_j, the particle's length (m)
   }
-  const auto ranges = interaction_ranges(c.position_m, c.smoothing_length_m, c.first_real, c.real_count);
+  std::vector<IndexRange>& ranges = scratch.ranges;
+  interaction_ranges(c.position_m, c.smoothing_length_m, c.first_real, c.real_count, ranges);
   std::optional<MonaghanViscosity> viscosity_model;  // absent table: no viscosity, nothing evaluated
   if (terms.viscosity) viscosity_model.emplace(*terms.viscosity);
   const SurfaceGradient form = terms.surface_gradient;
 
+#pragma omp parallel for schedule(static) if (c.real_count > kParallelFrom)
   for (std::size_t k = 0; k < c.real_count; ++k) {
     const std::size_t i = c.first_real + k;
     const double xi = c.position_m[i], smoothing_length_i = c.smoothing_length_m[i], ui = c.velocity_m_per_s[i];

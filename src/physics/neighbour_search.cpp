@@ -8,14 +8,23 @@ namespace swesph {
 
 std::vector<IndexRange> interaction_ranges(std::span<const double> x, std::span<const double> l, std::size_t first,
                                            std::size_t count) {
+  std::vector<IndexRange> out;
+  interaction_ranges(x, l, first, count, out);
+  return out;
+}
+
+void interaction_ranges(std::span<const double> x, std::span<const double> l, std::size_t first, std::size_t count,
+                        std::vector<IndexRange>& out) {
   const std::size_t n = x.size();
   // Own-support ranges of every entry.
-  std::vector<IndexRange> own(n);
+  // Per-thread scratch kept between calls (called every step): no allocation once it has grown.
+  thread_local std::vector<IndexRange> own;
+  own.resize(n);
   IndexRange hint{0, 0};
   for (std::size_t j = 0; j < n; ++j) own[j] = hint = range_within(x, x[j], Kernel::support_factor * l[j], hint);
   // Entry i lies in own[j] for j in [first j with own[j].end > i, last j with own[j].begin <= i].
   // Prefix maxima of end and suffix minima of begin are monotone, so two pointers find both bounds.
-  std::vector<IndexRange> out(count);
+  out.resize(count);
   std::size_t left = 0;
   std::size_t prefix_max_end = own.empty() ? 0 : own[0].end;
   for (std::size_t k = 0; k < count; ++k) {
@@ -36,7 +45,6 @@ std::vector<IndexRange> interaction_ranges(std::span<const double> x, std::span<
     }
     out[k].end = std::max(own[i].end, right + 1);
   }
-  return out;
 }
 
 }  // namespace swesph

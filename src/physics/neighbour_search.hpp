@@ -13,6 +13,10 @@ struct IndexRange {
   std::size_t begin = 0, end = 0;  // [begin, end)
 };
 
+// Particle loops are shared among OpenMP threads only from this many particles on: below it, starting the threads
+// costs more than they save.
+inline constexpr std::size_t kParallelFrom = 4096;
+
 // Entries of the ascending positions with |x_j - x| < radius, walking from hint. Inline: it runs once per
 // particle and Newton iteration, inside the hottest loops.
 inline IndexRange range_within(std::span<const double> x, double centre, double radius, IndexRange hint) {
@@ -30,5 +34,8 @@ inline IndexRange range_within(std::span<const double> x, double centre, double 
 // The range may hold a few entries that fail the test; callers test each pair.
 std::vector<IndexRange> interaction_ranges(std::span<const double> positions, std::span<const double> smoothing_lengths,
                                            std::size_t first, std::size_t count);
+// The same into `ranges`, whose memory is reused (the momentum equation asks every step).
+void interaction_ranges(std::span<const double> positions, std::span<const double> smoothing_lengths, std::size_t first,
+                        std::size_t count, std::vector<IndexRange>& ranges);
 
 }  // namespace swesph

@@ -20,55 +20,72 @@ void summation_pass(K kernel, ParticleSet& p, const NeighbourCloud& cloud, const
   // Quadratic convergence: a Newton step of relative size delta leaves an error ~ delta^2, so a step
   // below sqrt(tolerance) is accepted without one more evaluation of the sums.
   const double accept_step = std::sqrt(settings.relative_tolerance);
-  IndexRange hint{cloud.first_real, cloud.first_real};
-  for (std::size_t k = 0; k < p.size(); ++k) {
-    changed[k] = 0;
-    if (!active[k]) continue;
-    const auto i = static_cast<Eigen::Index>(k);
-    const double xi = p.position_m[i];
-    const double constant = p.smoothing_constant[i];
-    const double length_cap_m = settings.max_smoothing_growth * reference_length[i];
-    const double previous_area = p.wetted_area[i] > 0.0 ? p.wetted_area[i] : constant / reference_length[i];
-    const double zi = p.bed_elevation_m[i];
-    const double width = bed_coupled ? section.top_width_m(p.depth_m[i], xi) : 0.0;
-    double area = previous_area, omega = 1.0;
-    bool converged = false;
-    for (int it = 0; it < settings.max_iterations && !converged; ++it) {
-      const double smoothing_length_m = std::min(constant / area, length_cap_m);
-      const double inverse_length = 1.0 / smoothing_length_m;
-      hint = range_within(x, xi, kernel_support_factor * smoothing_length_m, hint);
-      double sum = 0.0, sum_dl = 0.0;
-      for (std::size_t j = hint.begin; j < hint.end; ++j) {
-        const double r = xi - x[j];
-        const double m =
-            bed_coupled ? surface_datum_mass(cloud.volume[j], cloud.wetted_area[j], width, cloud.bed_elevation_m[j], zi)
-                        : cloud.volume[j];
-        double w, w_dl;
-        kernel.value_and_d_dl(r, inverse_length, w, w_dl);
-        sum += m * w;
-        sum_dl += m * w_dl;
+  long long newton_iterations = 0, capped_particles = 0, unconverged = 0;
+  // Each particle's solve reads only the cloud and writes only its own entries, so the result is the same for any
+  // number of threads; each thread walks its neighbour window from its first particle's own place in the cloud.
+  const auto count = static_cast<std::ptrdiff_t>(p.size());
+#pragma omp parallel reduction(+ : newton_iterations, capped_particles, unconverged) if (p.size() > kParallelFrom)
+  {
+    IndexRange hint{0, 0};
+    bool hint_set = false;
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t signed_k = 0; signed_k < count; ++signed_k) {
+      const auto k = static_cast<std::size_t>(signed_k);
+      if (!hint_set) {
+        hint = {cloud.first_real + k, cloud.first_real + k + 1};
+        hint_set = true;
       }
-      ++stats.newton_iterations;
-      if (smoothing_length_m >= length_cap_m) {  // capped: the area is the plain sum at the capped length
-        area = sum;
-        omega = 1.0;
-        ++stats.capped_particles;
-        converged = true;
-        break;
+      changed[k] = 0;
+      if (!active[k]) continue;
+      const auto i = static_cast<Eigen::Index>(k);
+      const double xi = p.position_m[i];
+      const double constant = p.smoothing_constant[i];
+      const double length_cap_m = settings.max_smoothing_growth * reference_length[i];
+      const double previous_area = p.wetted_area[i] > 0.0 ? p.wetted_area[i] : constant / reference_length[i];
+      const double zi = p.bed_elevation_m[i];
+      const double width = bed_coupled ? section.top_width_m(p.depth_m[i], xi) : 0.0;
+      double area = previous_area, omega = 1.0;
+      bool converged = false;
+      for (int it = 0; it < settings.max_iterations && !converged; ++it) {
+        const double smoothing_length_m = std::min(constant / area, length_cap_m);
+        const double inverse_length = 1.0 / smoothing_length_m;
+        hint = range_within(x, xi, kernel_support_factor * smoothing_length_m, hint);
+        double sum = 0.0, sum_dl = 0.0;
+        for (std::size_t j = hint.begin; j < hint.end; ++j) {
+          const double r = xi - x[j];
+          const double m = bed_coupled ? surface_datum_mass(cloud.volume[j], cloud.wetted_area[j], width,
+                                                            cloud.bed_elevation_m[j], zi)
+                                       : cloud.volume[j];
+          double w, w_dl;
+          kernel.value_and_d_dl(r, inverse_length, w, w_dl);
+          sum += m * w;
+          sum_dl += m * w_dl;
+        }
+        ++newton_iterations;
+        if (smoothing_length_m >= length_cap_m) {  // capped: the area is the plain sum at the capped length
+          area = sum;
+          omega = 1.0;
+          ++capped_particles;
+          converged = true;
+          break;
+        }
+        omega = 1.0 + (smoothing_length_m / area) * sum_dl;
+        // Newton step on F(A) = A - sum; keep the area positive if Omega misbehaves far from the root.
+        double next = area - (area - sum) / (omega > 0.1 ? omega : 1.0);
+        next = std::clamp(next, 0.5 * area, 2.0 * area);
+        converged = std::abs(next - area) < accept_step * area;
+        area = next;
       }
-      omega = 1.0 + (smoothing_length_m / area) * sum_dl;
-      // Newton step on F(A) = A - sum; keep the area positive if Omega misbehaves far from the root.
-      double next = area - (area - sum) / (omega > 0.1 ? omega : 1.0);
-      next = std::clamp(next, 0.5 * area, 2.0 * area);
-      converged = std::abs(next - area) < accept_step * area;
-      area = next;
+      if (!converged) ++unconverged;
+      changed[k] = std::abs(area - previous_area) > settings.relative_tolerance * previous_area;
+      p.wetted_area[i] = area;
+      p.smoothing_length_m[i] = std::min(constant / area, length_cap_m);
+      p.grad_h_omega[i] = omega;
     }
-    if (!converged) ++stats.unconverged;
-    changed[k] = std::abs(area - previous_area) > settings.relative_tolerance * previous_area;
-    p.wetted_area[i] = area;
-    p.smoothing_length_m[i] = std::min(constant / area, length_cap_m);
-    p.grad_h_omega[i] = omega;
   }
+  stats.newton_iterations += newton_iterations;
+  stats.capped_particles += capped_particles;
+  stats.unconverged += unconverged;
 }
 
 }  // namespace
@@ -92,10 +109,13 @@ SummationStats sum_wetted_area(ParticleSet& p, NeighbourCloud& cloud, const Kern
     if (std::none_of(changed.begin(), changed.end(), [](char c) { return c != 0; })) break;
     // Next pass: only the particles with a changed area in their own support (their masses m_ij moved).
     refresh_ghost_fields(cloud, p);
-    IndexRange hint{cloud.first_real, cloud.first_real};
-    for (std::size_t k = 0; k < n; ++k) {
+#pragma omp parallel for schedule(static) if (n > kParallelFrom)
+    for (std::ptrdiff_t signed_k = 0; signed_k < static_cast<std::ptrdiff_t>(n); ++signed_k) {
+      const auto k = static_cast<std::size_t>(signed_k);
       const auto i = static_cast<Eigen::Index>(k);
-      hint = range_within(cloud.position_m, p.position_m[i], kernel_support_factor * p.smoothing_length_m[i], hint);
+      const IndexRange hint =
+          range_within(cloud.position_m, p.position_m[i], kernel_support_factor * p.smoothing_length_m[i],
+                       {cloud.first_real + k, cloud.first_real + k + 1});
       active[k] = 0;
       for (std::size_t j = hint.begin; j < hint.end && !active[k]; ++j)
         active[k] = cloud.source[j] != NeighbourCloud::kBufferEntry && changed[cloud.source[j]];

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -315,6 +316,14 @@ class CaseReader {
                  fmt::format("stations.names[{}] = \"{}\" repeats stations.names[{}]; allowed: unique names", i,
                              names[i], k));
           }
+        }
+        const bool printable =
+            std::all_of(names[i].begin(), names[i].end(), [](char c) { return c >= 0x20 && c < 0x7f; });
+        if (!printable) {
+          fail(where_is_element("stations.names", i),
+               fmt::format("stations.names[{}] = \"{}\" is not printable ASCII; allowed: letters, digits, spaces and "
+                           "ASCII punctuation (netCDF text attributes are ASCII; e.g. \"Bruecke\" for \"Br\u00fccke\")",
+                           i, names[i]));
         }
         stations.stations.push_back({names[i], chainages[i]});
       }
@@ -681,26 +690,31 @@ class CaseReader {
                        output.start_time));
     }
     if (output.start_time.size() == 10) output.start_time += " 00:00:00";
+    output.start_time[10] = ' ';  // CF units read "seconds since 2024-05-01 06:00:00"
     output.sync_every = integer("output.sync_every");
     output.deflate_level = integer("output.deflate_level");
     output.significant_digits = integer("output.significant_digits");
     output.particle_interval_s = optional_real("output.particle_interval");
   }
 
-  // "YYYY-MM-DD" or "YYYY-MM-DD hh:mm:ss" with a plausible month, day, hour, minute and second.
+  // "YYYY-MM-DD", or with " hh:mm:ss" or "Thh:mm:ss", naming a day that exists (no 29 February 2023: xarray would
+  // refuse to decode every time in the file) and a time of day.
   static bool is_calendar_time(const std::string& text) {
     int year = 0, month = 0, day = 0, hour = 0, minute = 0, second = 0;
     char tail = 0;
     if (text.size() == 10) {
       if (std::sscanf(text.c_str(), "%4d-%2d-%2d%c", &year, &month, &day, &tail) != 3) return false;
-    } else if (text.size() == 19) {
-      if (std::sscanf(text.c_str(), "%4d-%2d-%2d %2d:%2d:%2d%c", &year, &month, &day, &hour, &minute, &second, &tail) !=
-          6)
+    } else if (text.size() == 19 && (text[10] == ' ' || text[10] == 'T')) {
+      const std::string spaced = text.substr(0, 10) + " " + text.substr(11);
+      if (std::sscanf(spaced.c_str(), "%4d-%2d-%2d %2d:%2d:%2d%c", &year, &month, &day, &hour, &minute, &second,
+                      &tail) != 6)
         return false;
     } else {
       return false;
     }
-    return month >= 1 && month <= 12 && day >= 1 && day <= 31 && hour <= 23 && minute <= 59 && second <= 60;
+    const std::chrono::year_month_day date{std::chrono::year{year}, std::chrono::month{static_cast<unsigned>(month)},
+                                           std::chrono::day{static_cast<unsigned>(day)}};
+    return date.ok() && hour >= 0 && hour <= 23 && minute >= 0 && minute <= 59 && second >= 0 && second <= 59;
   }
 
   // The location of a value that was read successfully (for rules checked after reading).
@@ -778,6 +792,20 @@ class CaseReader {
       }
     }
     if (scene.centreline) check_centreline(*scene.centreline, length);
+    // An interval so short that it asks for more than a million records or samples is a typo (1e-9 for 1e-3).
+    const auto check_interval = [&](std::string_view path, double interval) {
+      constexpr double most_samples = 1e6;
+      if (interval > 0.0 && scene.duration_s / interval > most_samples) {
+        fail(where_is(path), fmt::format("{} = {} s asks for {:.3g} records over scene.duration = {} s; allowed: at "
+                                         "most {:g}, i.e. {} >= {:g} s",
+                                         path, interval, scene.duration_s / interval, scene.duration_s, most_samples,
+                                         path, scene.duration_s / most_samples));
+      }
+    };
+    check_interval("output.interval", scene.output.interval_s);
+    if (scene.output.particle_interval_s) check_interval("output.particle_interval", *scene.output.particle_interval_s);
+    if (scene.stations) check_interval("stations.interval", scene.stations->interval_s);
+    if (scene.envelope) check_interval("envelope.interval", scene.envelope->interval_s);
     if (scene.output.grid_spacing_m > length) {
       fail(where_is("output.grid_spacing"),
            fmt::format("output.grid_spacing = {} m is longer than the channel; allowed: [0, {}] m "

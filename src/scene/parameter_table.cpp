@@ -184,7 +184,7 @@ std::vector<ParameterSpec> build_parameters() {
        .description = "zlib deflate level of the field variables (with shuffle); 0 = uncompressed"},
       {.path = "output.significant_digits", .kind = K::Integer, .unit = "-", .default_number = 0,
        .range = closed(0, 7),
-       .description = "keep this many significant decimal digits in float fields (smaller files); 0 = all"},
+       .description = "keep this many significant decimal digits in float fields other than elevations (smaller files); 0 = all"},
       {.path = "output.particle_interval", .kind = K::Real, .unit = "s", .range = greater_than(0),
        .description = "write the raw particles (CF trajectories, <output>_particles.nc) every this many seconds",
        .when_absent = "no particle file"},

@@ -2,10 +2,12 @@
 // files. Exit codes: 0 success, 2 bad input (nothing written or overwritten), 3 a run that went unstable (the
 // records before it kept, readable by netCDF-C).
 #include <gtest/gtest.h>
+#include <netcdf.h>
 
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "support/netcdf_read_back.hpp"
 #include "support/process.hpp"
@@ -101,6 +103,27 @@ TEST_F(CommandLine, HelpDescribesEverySubcommand) {
   for (const char* option : {"--output", "--set", "--overwrite"})
     EXPECT_NE(run_help.output.find(option), std::string::npos) << option;
   EXPECT_EQ(run("frobnicate").exit_code, 2);
+}
+
+// OpenMP shares the particle loops among threads (from 4096 particles on); every particle's sums are its own, so
+// the answer must not depend on the thread count, to the last bit.
+TEST_F(CommandLine, ResultsAreIdenticalWhateverTheThreadCount) {
+  std::vector<std::vector<double>> positions;
+  for (const char* threads : {"1", "2"}) {
+    const auto file = output_dir_ / (std::string("threads_") + threads + ".nc");
+    const auto outcome = swesph::testing::run_command(
+        std::string("OMP_NUM_THREADS=") + threads + " " + SWESPH_BINARY +
+        " run --set particles.count=6000 --set scene.duration=0.5 --set 'output.times=[0.5]'"
+        " --set output.particle_interval=0.5 -o " +
+        swesph::testing::quoted(file));
+    ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
+    // The particles' positions in double precision, both snapshots (t = 0 and 0.5 s).
+    swesph::testing::ReadOnlyNetcdfFile particles(output_dir_ / (std::string("threads_") + threads + "_particles.nc"));
+    ASSERT_EQ(particles.status, NC_NOERR);
+    positions.push_back(particles.values<double>("chainage", particles.dimension_length("obs")));
+  }
+  ASSERT_EQ(positions[0].size(), 12000u);
+  EXPECT_EQ(positions[0], positions[1]);
 }
 
 }  // namespace

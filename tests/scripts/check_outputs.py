@@ -85,8 +85,11 @@ with xr.open_dataset(companion("stations"), decode_cf=True) as st:
     bridge = st.isel(station=names.index("bridge"))
     assert st.time.values[0] == start
     # the bore passes the bridge (chainage 1000 m) after ~34 s: 1 m before, about 2.2 m after
-    before = float(bridge.water_depth.sel(time=start + np.timedelta64(10, "s")))
-    after = float(bridge.water_depth.sel(time=start + np.timedelta64(55, "s")))
+    # samples fall at the first step end at or after each second: select the nearest
+    before = float(bridge.water_depth.sel(time=start + np.timedelta64(10, "s"), method="nearest"))
+    after = float(bridge.water_depth.sel(time=start + np.timedelta64(55, "s"), method="nearest"))
+    steps = np.diff(st.time.values) / np.timedelta64(1, "s")
+    assert (steps > 0.9).all() and (steps < 1.1).all(), steps  # one sample per second, give or take a step
     assert abs(before - 1.0) < 1e-3 and abs(after - 2.20699) < 0.05, (before, after)
 
 # --- envelope -----------------------------------------------------------------------------------------------------

@@ -25,7 +25,7 @@ assert layer.crs().authid() == f"EPSG:{epsg}", layer.crs().authid()
 groups = {provider.datasetGroupMetadata(i).name(): i for i in range(provider.datasetGroupCount())}
 # MDAL names a group by the variable's long_name; the bed (mesh1d_node_z) is QGIS's "Bed Elevation".
 assert "Bed Elevation" in groups, sorted(groups)
-for name in ("water depth", "depth-averaged velocity along the channel", "discharge"):
+for name in ("water depth", "depth-averaged velocity along the channel", "discharge per metre of width"):
     assert name in groups, f"{name} not among QGIS's dataset groups {sorted(groups)}"
     assert provider.datasetCount(groups[name]) == records, (name, provider.datasetCount(groups[name]))
 print("ok", sorted(groups))

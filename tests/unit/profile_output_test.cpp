@@ -319,6 +319,7 @@ swesph::OutputMetadata sample_metadata() {
 // not carry them.
 swesph::ProfileLayout sample_layout(const std::vector<double>& chainage) {
   swesph::ProfileLayout layout = swesph::ProfileLayout::straight(chainage);
+  for (std::size_t i = 0; i < chainage.size(); ++i) layout.bed_elevation_m[i] = sloping_bed(chainage[i]);
   layout.fields = {swesph::ProfileField::WaterDepth, swesph::ProfileField::WaterSurfaceElevation,
                    swesph::ProfileField::Velocity, swesph::ProfileField::Discharge, swesph::ProfileField::Wet};
   return layout;
@@ -525,9 +526,9 @@ TEST_F(ProfileWriter, QuantisationKeepsTheAskedForDigitsAndShrinksTheFile) {
   ProfileFields fields;
   for (const double x : chainage) {
     const double depth = 2.0 + std::sin(0.013 * x) + 1e-3 * std::cos(1.7 * x);
-    fields.bed_elevation_m.push_back(0.001 * x);
+    fields.bed_elevation_m.push_back(sloping_bed(x));
     fields.water_depth_m.push_back(depth);
-    fields.water_surface_elevation_m.push_back(depth + 0.001 * x);
+    fields.water_surface_elevation_m.push_back(depth + sloping_bed(x));
     fields.velocity_m_per_s.push_back(1.0 / depth);
     fields.discharge_m3_per_s.push_back(1.0);
     fields.wet.push_back(1);
