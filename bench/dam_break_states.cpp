@@ -8,6 +8,7 @@
 #include <string>
 #include <utility>
 
+#include "core/memory_tuning.hpp"
 #include "scene/case_file.hpp"
 
 namespace swesph::bench {
@@ -62,3 +63,9 @@ DepthIterationInput next_step_depth_input(const Simulation& sim) {
 }
 
 }  // namespace swesph::bench
+
+namespace {
+// The benchmarks time the kernels as the swesph program runs them, with freed memory kept for reuse
+// (core/memory_tuning.hpp); benchmark_main provides main(), so the tuning runs at start-up here.
+[[maybe_unused]] const bool allocator_tuned = (swesph::keep_freed_memory_for_reuse(), true);
+}  // namespace

@@ -1,15 +1,20 @@
 // swesph: the command line. `swesph run [CASE] [-o OUT.nc] [--set key=value ...]` runs a scene (the
 // embedded default, the wet dam break of ratio 0.1, when no case is given); `swesph check CASE`
-// validates a case without running it; `swesph bench CASE...` times scenes. Exit codes: 0 success, 2 bad input (case
-// file, option, output path), 3 a simulation that went unstable (its diagnosis printed, the records before it kept).
+// validates a case without running it; `swesph bench CASE...` times scenes; `swesph study CASE --particles LIST
+// [--vary key=v1,v2] -o PREFIX` measures the speed-accuracy trade (PREFIX.csv, PREFIX.png). Exit codes: 0 success, 2
+// bad input (case file, option, output path), 3 a simulation that went unstable (its diagnosis printed, the records
+// before it kept).
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 
+#include "core/memory_tuning.hpp"
 #include "core/scene_bench.hpp"
 #include "core/scene_run.hpp"
+#include "core/scene_study.hpp"
 #include "output/netcdf_file.hpp"
 #include "scene/case_file.hpp"
 #include "scene/parameter_table.hpp"
@@ -27,9 +32,38 @@ swesph::Scene load(const std::string& case_path, const std::vector<std::string>&
   return swesph::load_case(case_path, overrides);
 }
 
+// The command as typed, for the study's CSV header: arguments holding shell-special characters single-quoted.
+std::string command_line(int argc, char** argv) {
+  std::string text = "swesph";
+  for (int i = 1; i < argc; ++i) {
+    const std::string argument = argv[i];
+    text.push_back(' ');
+    if (argument.find_first_of(" \t'\"[]{}$*?;&|<>()") == std::string::npos) {
+      text.append(argument);
+      continue;
+    }
+    text.push_back('\'');
+    for (const char c : argument) {
+      if (c == '\'')
+        text.append("'\\''");
+      else
+        text.push_back(c);
+    }
+    text.push_back('\'');
+  }
+  return text;
+}
+
+// Debian's Python, whose python3-matplotlib draws the plot; SWESPH_PYTHON names another interpreter.
+std::string plotting_python() {
+  const char* chosen = std::getenv("SWESPH_PYTHON");
+  return chosen != nullptr && *chosen != '\0' ? chosen : "/usr/bin/python3";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  swesph::keep_freed_memory_for_reuse();
   CLI::App app{
       fmt::format("swesph {}: one-dimensional shallow-water flow in open channels by smoothed particle hydrodynamics.\n"
                   "Case files are TOML; `swesph check --list` prints every key with its unit, default and range.",
@@ -66,6 +100,22 @@ int main(int argc, char** argv) {
   bench->add_option("--runs", runs, "Runs per case (the median is reported).")->check(CLI::Range(1, 100));
   bench->add_option("--set", overrides, "Override a key in every case, as for run.");
 
+  std::string study_particles, study_vary;
+  CLI::App* study = app.add_subcommand(
+      "study",
+      "Measure the speed-accuracy trade: run a case at several particle counts (and/or several values of one key), "
+      "time each (median of --runs), compare with its reference solution, report the observed order of "
+      "convergence; write PREFIX.csv and the work-precision plot PREFIX.png, print a Markdown table.");
+  study->add_option("case", case_path, "Case file (TOML) with a reference solution.")->required();
+  study->add_option("--particles", study_particles, "Particle counts, comma-separated, e.g. 500,1000,2000,4000.");
+  study->add_option("--vary", study_vary,
+                    "A case key and its values, e.g. numerics.cfl=0.3,0.6 (each value TOML, as for --set); "
+                    "with --particles, every value at every count.");
+  study->add_option("--runs", runs, "Runs per setting (the median wall time is reported).")->check(CLI::Range(1, 100));
+  study->add_option("--set", overrides, "Override a key in every setting, as for run.");
+  study->add_option("-o,--output", output_path, "Prefix of the files written: PREFIX.csv and PREFIX.png.")->required();
+  study->add_flag("--overwrite", overwrite, "Replace PREFIX.csv and PREFIX.png if they exist.");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -92,6 +142,38 @@ int main(int argc, char** argv) {
       std::cout << swesph::bench_cases({bench_paths.begin(), bench_paths.end()}, {runs, overrides});
       return 0;
     }
+    if (*study) {
+      swesph::StudyOptions options;
+      options.runs = runs;
+      options.overrides = overrides;
+      if (study->count("--particles") != 0) options.particle_counts = swesph::parse_particle_counts(study_particles);
+      if (study->count("--vary") != 0) options.variation = swesph::parse_variation(study_vary);
+      if (options.particle_counts.empty() && !options.variation) {
+        std::cerr << "swesph study: give --particles LIST, --vary key=v1,v2,... or both\n";
+        return exit_bad_input;
+      }
+      swesph::check_study_outputs(output_path, overwrite);
+      const swesph::StudyResult result = swesph::run_study(case_path, options);
+      const std::filesystem::path csv = output_path + ".csv", png = output_path + ".png";
+      swesph::write_study_csv(csv, swesph::study_csv(result, command_line(argc, argv)));
+      std::cout << swesph::study_markdown(result) << fmt::format("\nwritten: {}\n", csv.string()) << std::flush;
+      const std::string python = plotting_python();
+      switch (swesph::plot_study(python, csv, png)) {
+        case swesph::PlotOutcome::Drawn:
+          std::cout << fmt::format("written: {}\n", png.string());
+          return 0;
+        case swesph::PlotOutcome::NoMatplotlib:
+          std::cerr << fmt::format(
+              "swesph study: {} cannot import matplotlib (Debian: apt-get install python3-matplotlib); {} not "
+              "drawn, {} written\n",
+              python, png.string(), csv.string());
+          return 0;
+        case swesph::PlotOutcome::Failed:
+          std::cerr << fmt::format("swesph study: {} {} failed; {} not drawn, {} written\n", python,
+                                   swesph::plot_study_script().string(), png.string(), csv.string());
+          return 1;
+      }
+    }
     const swesph::Scene scene = load(case_path, overrides);
     swesph::RunOptions options;
     options.output = output_path.empty() ? scene.name + ".nc" : output_path;
@@ -102,6 +184,12 @@ int main(int argc, char** argv) {
   } catch (const swesph::CaseError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return exit_bad_input;
+  } catch (const swesph::StudyInputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return exit_bad_input;
+  } catch (const swesph::StudyRunFailure& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return exit_unstable;
   } catch (const swesph::OutputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return exit_bad_input;

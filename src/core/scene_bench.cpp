@@ -7,10 +7,22 @@
 #include <stdexcept>
 #include <thread>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 #include "core/scene_run.hpp"
 #include "scene/case_file.hpp"
 
 namespace swesph {
+
+int threads_used() {
+#ifdef _OPENMP
+  return omp_get_max_threads();
+#else
+  return 1;
+#endif
+}
 
 std::string machine_description() {
   std::ifstream cpuinfo("/proc/cpuinfo");
@@ -20,7 +32,8 @@ std::string machine_description() {
       model = line.substr(line.find(':') + 2);
       break;
     }
-  return fmt::format("{}, {} hardware threads, one thread used", model, std::thread::hardware_concurrency());
+  return fmt::format("{}, {} hardware threads, {} used (OMP_NUM_THREADS)", model, std::thread::hardware_concurrency(),
+                     threads_used());
 }
 
 std::string bench_cases(const std::vector<std::filesystem::path>& cases, const BenchOptions& options) {
