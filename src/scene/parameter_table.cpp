@@ -133,7 +133,8 @@ std::vector<ParameterSpec> build_parameters() {
       {.path = "particles.kernel", .kind = K::Choice, .unit = "", .default_text = "cubic_spline",
        .choices = {"cubic_spline", "wendland_c2"}, .description = "SPH kernel"},
       // [numerics]
-      {.path = "numerics.cfl", .kind = K::Real, .unit = "-", .default_number = 0.6, .range = open_closed(0, 1),
+      {.path = "numerics.cfl", .kind = K::Real, .unit = "-", .default_number = 0.6, .range = open_closed(0, 0.75),
+       .rule = "leap-frog with l = dx: still water went unstable at 0.8 (tests/extreme)",
        .description = "Courant number: dt = cfl * min(smoothing length / (c + |u|))"},
       {.path = "numerics.depth_tolerance", .kind = K::Real, .unit = "-", .default_number = 1e-12,
        .range = open_closed(0, 1e-2),

@@ -78,14 +78,15 @@ TEST_F(CommandLine, CheckAcceptsEveryShippedCase) {
   }
 }
 
-// A violent dam break (ratio 1e-3) with CFL 1 and no artificial viscosity blows up after about 0.1 s: the run
-// must stop with a diagnosis naming time and particle, exit 3, and keep the record written at 0.05 s.
+// A violent dam break (ratio 1e-3) at the largest allowed CFL, 0.75, with no artificial viscosity blows up after
+// about 1 s (the bore slams into the wall): the run must stop with a diagnosis naming time and particle, exit 3,
+// and keep the record written at 0.05 s.
 TEST_F(CommandLine, UnstableRunExitsWithDiagnosisAndKeepsEarlierRecords) {
   const auto file = output_dir_ / "unstable.nc";
   const CommandOutcome outcome =
       run("run --set channel.length=10.0 --set initial.dam_position=5.0 --set initial.upstream_depth=1.0 "
           "--set initial.downstream_depth=0.001 --set particles.count=200 --set particles.spacing=uniform "
-          "--set numerics.cfl=1.0 --set viscosity.alpha=0.0 --set scene.duration=2.0 --set 'output.times=[0.05, 2.0]' "
+          "--set numerics.cfl=0.75 --set viscosity.alpha=0.0 --set scene.duration=2.0 --set 'output.times=[0.05, 2.0]' "
           "-o " +
           file.string());
   EXPECT_EQ(outcome.exit_code, 3) << outcome.output;

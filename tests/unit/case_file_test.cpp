@@ -243,12 +243,14 @@ TEST(CaseFile, RejectsStepBedWithoutStepPosition) {
 
 // ---- ranges --------------------------------------------------------------------------------------------------
 
-TEST(CaseFile, RejectsCflOutsideUnitInterval) {
-  EXPECT_CONTAINS(error_of(with("cfl = 0.3", "cfl = 1.5")),
-                  "case.toml:18:7: numerics.cfl = 1.5 is out of range; allowed: (0, 1]");
+// The largest stable Courant number measured is 0.78 (still water went unstable at 0.8, tests/extreme): the case
+// file allows up to 0.75.
+TEST(CaseFile, RejectsCflAboveTheStableLimit) {
+  EXPECT_CONTAINS(error_of(with("cfl = 0.3", "cfl = 0.8")),
+                  "case.toml:18:7: numerics.cfl = 0.8 is out of range; allowed: (0, 0.75]");
   EXPECT_CONTAINS(error_of(with("cfl = 0.3", "cfl = 0")),
-                  "case.toml:18:7: numerics.cfl = 0 is out of range; allowed: (0, 1]");
-  EXPECT_NO_THROW(parse_case(with("cfl = 0.3", "cfl = 1"), "case.toml"));
+                  "case.toml:18:7: numerics.cfl = 0 is out of range; allowed: (0, 0.75]");
+  EXPECT_NO_THROW(parse_case(with("cfl = 0.3", "cfl = 0.75"), "case.toml"));
 }
 
 TEST(CaseFile, RejectsNegativeUpstreamDepth) {
@@ -495,7 +497,7 @@ TEST(CaseFile, SetRejectsUnknownKey) {
 
 TEST(CaseFile, SetValueIsValidatedAndBlamedOnTheOverride) {
   EXPECT_CONTAINS(error_of(std::string(kBase), {"numerics.cfl=2"}),
-                  "case.toml: --set numerics.cfl=2: numerics.cfl = 2 is out of range; allowed: (0, 1]");
+                  "case.toml: --set numerics.cfl=2: numerics.cfl = 2 is out of range; allowed: (0, 0.75]");
 }
 
 TEST(CaseFile, SetRejectsMalformedOverride) {
@@ -725,8 +727,8 @@ TEST(ParameterTable, ListingAndMarkdownNameEveryParameter) {
     EXPECT_CONTAINS(markdown, cell);
   }
   EXPECT_CONTAINS(listing, "numerics.cfl");
-  EXPECT_CONTAINS(listing, "(0, 1]");
-  EXPECT_CONTAINS(markdown, "| `numerics.cfl` | - | 0.6 | (0, 1] |");
+  EXPECT_CONTAINS(listing, "(0, 0.75]");
+  EXPECT_CONTAINS(markdown, "| `numerics.cfl` | - | 0.6 | (0, 0.75]; leap-frog with l = dx: still water went unstable at 0.8 (tests/extreme) |");
   EXPECT_CONTAINS(markdown, "| `channel.section` |  | \"unit_width\" | \"unit_width\" \\| \"rectangular\" |");
   EXPECT_CONTAINS(markdown, "| `bed.step_position` | m | required if bed.shape = \"step\" |");
 }
