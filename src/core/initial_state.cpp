@@ -50,19 +50,22 @@ ParticleSet place_particles(const Scene& scene, const CrossSection& section,
   // within cells); particle i sits where the cumulative reaches (i + 1/2)/n of the total.
   const std::size_t cells = std::max<std::size_t>(64 * n, 100000);
   const double cell = length / static_cast<double>(cells);
-  std::vector<double> cumulative(cells + 1, 0.0);
-  double wet_begin = length, wet_end = 0.0;
-  for (std::size_t k = 0; k < cells; ++k) {
+  // The cumulative is summed twice, in the same order (so to the same bits), instead of being stored: a table of
+  // 64 cells per particle would be 512 bytes per particle, more than the particles themselves.
+  const auto increment = [&](std::size_t k) {  // A^exponent dx over cell k
     const double xm = (static_cast<double>(k) + 0.5) * cell;
     const double depth = target_depth(xm);
     const double density = depth > 0.0 ? std::pow(section.area_m2(depth, xm), exponent) : 0.0;
-    cumulative[k + 1] = cumulative[k] + density * cell;
-    if (depth > 0.0) {
+    return density * cell;
+  };
+  double total = 0.0, wet_begin = length, wet_end = 0.0;
+  for (std::size_t k = 0; k < cells; ++k) {
+    total += increment(k);
+    if (target_depth((static_cast<double>(k) + 0.5) * cell) > 0.0) {
       wet_begin = std::min(wet_begin, static_cast<double>(k) * cell);
       wet_end = std::max(wet_end, static_cast<double>(k + 1) * cell);
     }
   }
-  const double total = cumulative.back();
   if (!(total > 0.0)) throw std::invalid_argument("the initial state holds no water");
   // Uniform spacing is placed exactly, not through the summed grid: still water is exactly at rest only on
   // an exact lattice.
@@ -71,14 +74,21 @@ ParticleSet place_particles(const Scene& scene, const CrossSection& section,
 
   ParticleSet p;
   p.resize(n);
+  // Walking the cumulative forward: cell_end is the first grid index whose cumulative reaches the target (as a
+  // lower_bound on the stored table would find it), before and after the cumulative at its two ends.
+  std::size_t cell_end = 0;
+  double before = 0.0, after = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     const auto e = static_cast<Eigen::Index>(i);
     const double target = (static_cast<double>(i) + 0.5) * total / static_cast<double>(n);
-    const auto it = std::lower_bound(cumulative.begin(), cumulative.end(), target);
-    const std::size_t k = std::clamp<std::size_t>(static_cast<std::size_t>(it - cumulative.begin()), 1, cells);
-    const double fraction = (target - cumulative[k - 1]) / (cumulative[k] - cumulative[k - 1]);
+    while (cell_end < cells && !(after >= target)) {
+      before = after;
+      after += increment(cell_end);
+      ++cell_end;
+    }
+    const double fraction = (target - before) / (after - before);
     const double x = uniform ? wet_begin + (static_cast<double>(i) + 0.5) * uniform_spacing
-                             : (static_cast<double>(k - 1) + fraction) * cell;
+                             : (static_cast<double>(cell_end - 1) + fraction) * cell;
     const double area = section.area_m2(target_depth(x), x);
     // Local spacing (total/n) / A^exponent; the volume is the area times it (exactly total/n for equal volumes).
     const double spacing = uniform ? uniform_spacing : total / static_cast<double>(n) / std::pow(area, exponent);

@@ -15,6 +15,6 @@ struct BenchOptions {
 
 std::string bench_cases(const std::vector<std::filesystem::path>& cases, const BenchOptions& options);
 std::string machine_description();  // processor, hardware threads, threads used
-int threads_used();                  // OpenMP's thread count (OMP_NUM_THREADS), 1 without OpenMP
+int threads_used();                 // OpenMP's thread count (OMP_NUM_THREADS), 1 without OpenMP
 
 }  // namespace swesph

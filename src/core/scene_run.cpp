@@ -164,14 +164,13 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
 
   const ParticleSet& p0 = sim.particles();
   const Eigen::ArrayXd initial_spacing = p0.volume / p0.wetted_area;
-  const std::vector<double> chainage = output_chainage(scene, initial_spacing.minCoeff());
-  report.grid_points = chainage.size();
+  report.grid_points = output_chainage(scene, initial_spacing.minCoeff()).size();
   const Eigen::ArrayXd initial_surface = p0.depth_m + p0.bed_elevation_m;
 
   const ChannelPlacement placement(scene);
   ProfileLayout layout;
-  layout.chainage_m = chainage;
-  layout.nodes = placement.place(chainage);
+  layout.chainage_m = output_chainage(scene, initial_spacing.minCoeff());
+  layout.nodes = placement.place(layout.chainage_m);
   layout.crs = placement.crs;
   if (placement.centreline) {
     layout.centreline_x_m = placement.centreline->x_m();
@@ -181,7 +180,7 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
     layout.centreline_y_m = {0.0, 0.0};
   }
   layout.fields = scene.output.fields;
-  for (const double x : chainage) layout.bed_elevation_m.push_back(sim.bathymetry().elevation_m(x));
+  for (const double x : layout.chainage_m) layout.bed_elevation_m.push_back(sim.bathymetry().elevation_m(x));
   OutputMetadata metadata;
   metadata.scene_name = scene.name;
   metadata.case_file = scene.source_file;
@@ -190,7 +189,10 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
   metadata.time_units = "seconds since " + scene.output.start_time;
   metadata.per_unit_width = scene.channel.section == SectionType::UnitWidth;
   const WriterSettings settings{scene.output.deflate_level, scene.output.significant_digits, scene.output.sync_every};
-  ProfileWriter writer(paths.profile, layout, metadata, settings, options.overwrite);
+  // The writer keeps the layout (node coordinates and bed); the rest of the run reads it from there, so that the
+  // output grid is held once (at 1,000,000 particles it has about 2,000,000 nodes).
+  ProfileWriter writer(paths.profile, std::move(layout), metadata, settings, options.overwrite);
+  const std::vector<double>& chainage = writer.layout().chainage_m;
 
   const auto bed = [&sim](double x) { return sim.bathymetry().elevation_m(x); };
   // The width at the bed: unit-width and rectangular sections have one width at every depth (a section
@@ -327,8 +329,8 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
   if (node_envelope) {
     write_envelope_file(*paths.envelope, chainage, *node_envelope, stations,
                         station_envelope ? &*station_envelope : nullptr,
-                        {&layout.nodes, stations.empty() ? nullptr : &station_places, define_crs}, metadata, settings,
-                        options.overwrite);
+                        {&writer.layout().nodes, stations.empty() ? nullptr : &station_places, define_crs}, metadata,
+                        settings, options.overwrite);
   }
 
   const ParticleSet& p = sim.particles();

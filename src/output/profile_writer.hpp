@@ -73,6 +73,7 @@ class ProfileWriter {
                           std::span<const double> discharge_m3_per_s, double start_s, double end_s);
 
   std::size_t records_written() const { return records_written_; }
+  const ProfileLayout& layout() const { return layout_; }
 
   // Flushes and closes the file and reports a failed close (the destructor closes too, but silently).
   void close();
