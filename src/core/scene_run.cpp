@@ -164,7 +164,6 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
 
   const ParticleSet& p0 = sim.particles();
   const Eigen::ArrayXd initial_spacing = p0.volume / p0.wetted_area;
-  report.grid_points = output_chainage(scene, initial_spacing.minCoeff()).size();
   const Eigen::ArrayXd initial_surface = p0.depth_m + p0.bed_elevation_m;
 
   const ChannelPlacement placement(scene);
@@ -193,6 +192,7 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
   // output grid is held once (at 1,000,000 particles it has about 2,000,000 nodes).
   ProfileWriter writer(paths.profile, std::move(layout), metadata, settings, options.overwrite);
   const std::vector<double>& chainage = writer.layout().chainage_m;
+  report.grid_points = chainage.size();
 
   const auto bed = [&sim](double x) { return sim.bathymetry().elevation_m(x); };
   // The width at the bed: unit-width and rectangular sections have one width at every depth (a section
