@@ -236,7 +236,8 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
   std::optional<ParticleTrajectoryWriter> particle_writer;
   long long next_particle_id = 1;
   if (scene.output.particle_interval_s) {
-    particle_writer.emplace(*paths.particles, metadata, settings, options.overwrite);
+    particle_writer.emplace(*paths.particles, metadata, settings, options.overwrite,
+                            placement.crs ? &*placement.crs : nullptr);
     particle_clock.emplace(*scene.output.particle_interval_s);
     // Ids live in a registered column, so they follow the particles through sorting and removal; an entrant from
     // an open end arrives with id 0 and is numbered at the next snapshot.
@@ -251,12 +252,17 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
       if (ids[i] == 0.0) ids[i] = static_cast<double>(next_particle_id++);
       id[k] = static_cast<long long>(ids[i]);
     }
+    const PlacedPoints places = placement.place(span_of(p.position_m));
     particle_writer->write_record(sim.time_s(), {.particle_id = id,
                                                  .chainage_m = span_of(p.position_m),
                                                  .velocity_m_per_s = span_of(p.velocity_m_per_s),
                                                  .depth_m = span_of(p.depth_m),
                                                  .volume = span_of(p.volume),
-                                                 .bed_elevation_m = span_of(p.bed_elevation_m)});
+                                                 .bed_elevation_m = span_of(p.bed_elevation_m),
+                                                 .x_m = places.x_m,
+                                                 .y_m = places.y_m,
+                                                 .lon_deg = places.lon_deg,
+                                                 .lat_deg = places.lat_deg});
   };
   // Samples are taken at the current state when due: at t = 0, after every step, and (final) at the last record,
   // so that the end of the run is always sampled. They never shorten a step.

@@ -58,8 +58,11 @@ std::array<Column, 5> columns_of(const ParticleSnapshot& particles) {
 }  // namespace
 
 ParticleTrajectoryWriter::ParticleTrajectoryWriter(const std::filesystem::path& path, const OutputMetadata& metadata,
-                                                   const WriterSettings& settings, bool overwrite)
+                                                   const WriterSettings& settings, bool overwrite,
+                                                   const CoordinateReferenceSystem* crs)
     : file_(create_particle_file(path, settings, overwrite)), sync_every_(settings.sync_every) {
+  placed_on_map_ = crs != nullptr;
+  if (crs != nullptr) define_crs_variable(file_, *crs);
   define_variables(metadata, settings);
   const std::string scene = metadata.scene_name.empty() ? std::string("unnamed scene") : metadata.scene_name;
   write_global_attributes(file_, metadata, fmt::format("swesph 1D SPH shallow-water particle trajectories: {}", scene),
@@ -135,8 +138,36 @@ void ParticleTrajectoryWriter::define_variables(const OutputMetadata& metadata, 
   file_.put_attribute(bed_variable_, "units", "m");
   file_.put_attribute(bed_variable_, "positive", "up");
 
+  // Spatial coordinates of each observation (CF 1.8 Table 9.1 asks for them): x/y in the case's CRS, with lon/lat,
+  // or the local straight channel's x/y without one.
+  const auto define_xy = [&](const char* name, bool easting) {
+    const VariableId variable = define_exact_variable(name, NC_DOUBLE, obs);
+    if (placed_on_map_) {
+      file_.put_attribute(variable, "standard_name", easting ? "projection_x_coordinate" : "projection_y_coordinate");
+      file_.put_attribute(variable, "long_name", easting ? "easting of the particle" : "northing of the particle");
+      file_.put_attribute(variable, "grid_mapping", "crs");
+    } else {
+      file_.put_attribute(variable, "long_name",
+                          easting ? "x of the particle in the local straight channel (= chainage)"
+                                  : "y of the particle in the local straight channel (= 0)");
+    }
+    file_.put_attribute(variable, "units", "m");
+    return variable;
+  };
+  x_variable_ = define_xy("x", true);
+  y_variable_ = define_xy("y", false);
+  if (placed_on_map_) {
+    lon_variable_ = define_exact_variable("lon", NC_DOUBLE, obs);
+    file_.put_attribute(lon_variable_, "standard_name", "longitude");
+    file_.put_attribute(lon_variable_, "units", "degrees_east");
+    lat_variable_ = define_exact_variable("lat", NC_DOUBLE, obs);
+    file_.put_attribute(lat_variable_, "standard_name", "latitude");
+    file_.put_attribute(lat_variable_, "units", "degrees_north");
+  }
+  const char* coordinates = placed_on_map_ ? "time lat lon x y chainage" : "time x y chainage";
   for (const VariableId variable : {velocity_variable_, depth_variable_, volume_variable_, bed_variable_}) {
-    file_.put_attribute(variable, "coordinates", "time chainage");
+    file_.put_attribute(variable, "coordinates", coordinates);
+    if (placed_on_map_) file_.put_attribute(variable, "grid_mapping", "crs");
   }
 }
 
@@ -144,6 +175,16 @@ void ParticleTrajectoryWriter::check_record(double time_s, const ParticleSnapsho
   const std::string path = file_.path().string();
   const std::size_t particle_count = particles.particle_id.size();
   const std::array<Column, 5> columns = columns_of(particles);
+  const bool xy_given = !particles.x_m.empty() || !particles.y_m.empty();
+  const std::size_t lon_lat_expected = placed_on_map_ ? particle_count : 0;
+  if ((xy_given && (particles.x_m.size() != particle_count || particles.y_m.size() != particle_count)) ||
+      particles.lon_deg.size() != lon_lat_expected || particles.lat_deg.size() != lon_lat_expected) {
+    throw OutputError(fmt::format(
+        "particle file '{}': the snapshot has {} x, {} y, {} lon and {} lat values for {} particles (x/y: all or "
+        "none; lon/lat: all with a CRS, none without)",
+        path, particles.x_m.size(), particles.y_m.size(), particles.lon_deg.size(), particles.lat_deg.size(),
+        particle_count));
+  }
   for (const Column& column : columns) {
     if (column.values.size() != particle_count) {
       throw OutputError(
@@ -234,6 +275,14 @@ void ParticleTrajectoryWriter::write_record(double time_s, const ParticleSnapsho
           std::pair{velocity_variable_, particles.velocity_m_per_s}, std::pair{depth_variable_, particles.depth_m},
           std::pair{volume_variable_, particles.volume}, std::pair{bed_variable_, particles.bed_elevation_m}}) {
       file_.put_slice(variable, start, count, values);
+    }
+    const bool xy_given = !particles.x_m.empty();
+    file_.put_slice(x_variable_, start, count, xy_given ? particles.x_m : particles.chainage_m);
+    file_.put_slice(y_variable_, start, count,
+                    xy_given ? particles.y_m : std::span<const double>(std::vector<double>(particle_count, 0.0)));
+    if (placed_on_map_) {
+      file_.put_slice(lon_variable_, start, count, particles.lon_deg);
+      file_.put_slice(lat_variable_, start, count, particles.lat_deg);
     }
   }
 

@@ -18,6 +18,7 @@
 #include <span>
 #include <unordered_map>
 
+#include "output/georeference.hpp"
 #include "output/netcdf_file.hpp"
 #include "output/output_metadata.hpp"
 
@@ -33,6 +34,9 @@ struct ParticleSnapshot {
   std::span<const double> depth_m;
   std::span<const double> volume;  // m^3; m^2 per unit width for a unit-width channel
   std::span<const double> bed_elevation_m;
+  // Where the particles are (CF trajectories need spatial coordinates): projected x/y (empty: the local straight
+  // channel, x = chainage, y = 0), and lon/lat (degrees) if and only if the writer was given a CRS.
+  std::span<const double> x_m = {}, y_m = {}, lon_deg = {}, lat_deg = {};
 };
 
 class ParticleTrajectoryWriter {
@@ -40,8 +44,10 @@ class ParticleTrajectoryWriter {
   // Creates path as netCDF-4 and writes its header (synced, so a run killed before its first record leaves a
   // readable file). If path exists and overwrite is false, throws OutputError naming the file and --overwrite,
   // and leaves the file untouched. settings.sync_every must be >= 1 and deflate_level in 0..9.
+  // crs: the case's centreline CRS (x/y are then projected and lon/lat are written), or nullptr.
   ParticleTrajectoryWriter(const std::filesystem::path& path, const OutputMetadata& metadata,
-                           const WriterSettings& settings, bool overwrite);
+                           const WriterSettings& settings, bool overwrite,
+                           const CoordinateReferenceSystem* crs = nullptr);
 
   // Appends one snapshot at time_s (seconds since the scene start; finite, strictly increasing). An id seen for
   // the first time opens a new trajectory. Every value must be finite (a non-finite particle value means the run
@@ -71,6 +77,8 @@ class ParticleTrajectoryWriter {
   VariableId depth_variable_;
   VariableId volume_variable_;
   VariableId bed_variable_;
+  VariableId x_variable_, y_variable_, lon_variable_, lat_variable_;
+  bool placed_on_map_ = false;                                 // a CRS: x/y projected, lon/lat written
   std::unordered_map<long long, int> trajectory_index_of_id_;  // particle id -> its entry in `trajectory`
   std::size_t records_written_ = 0;
   std::size_t observations_written_ = 0;

@@ -109,6 +109,10 @@ with xr.open_dataset(companion("particles"), decode_cf=True) as pt:
     assert pt.sizes["trajectory"] == 2000, dict(pt.sizes)
     snapshots = np.unique(pt.time.values)
     assert len(snapshots) == 4, snapshots  # 0, 20, 40, 60 s
+    # spatial coordinates of every observation (CF Table 9.1): on the UTM centreline, near 48.2 N 16.4 E
+    assert {"time", "lat", "lon", "x", "y", "chainage"} <= set(pt.velocity.coords), list(pt.velocity.coords)
+    assert 600000.0 <= float(pt.x.min()) and float(pt.x.max()) <= 601400.0
+    assert 16.0 < float(pt.lon.min()) and float(pt.lon.max()) < 16.7 and 48.0 < float(pt.lat.min()) < 48.4
     one = pt.where(pt.trajectory_index == 0, drop=True)
     assert one.sizes["obs"] == 4 and (np.diff(one.time.values) > np.timedelta64(0, "ns")).all()
 print("ok")

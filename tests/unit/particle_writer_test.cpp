@@ -184,7 +184,7 @@ TEST_F(ParticleTrajectoryWriter, ReadBackWithNetcdfCMatchesWhatWasWritten) {
   EXPECT_EQ(netcdf.text_attribute("bed_elevation", "standard_name"), "ground_level_altitude");
   EXPECT_EQ(netcdf.text_attribute("bed_elevation", "positive"), "up");
   for (const char* name : {"velocity", "water_depth", "volume", "bed_elevation"}) {
-    EXPECT_EQ(netcdf.text_attribute(name, "coordinates"), "time chainage") << name;
+    EXPECT_EQ(netcdf.text_attribute(name, "coordinates"), "time x y chainage") << name;
   }
 
   for (const char* name :
