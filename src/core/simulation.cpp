@@ -3,12 +3,19 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <limits>
 
 #include "core/initial_state.hpp"
 #include "physics/ghost_walls.hpp"
 #include "physics/momentum_equation.hpp"
+#include "physics/neighbour_search.hpp"
 
 namespace swesph {
+
+namespace {
+// physics/neighbour_search.hpp: light loops are shared among threads only from this many particles on.
+constexpr Eigen::Index kLightLoopThreshold = static_cast<Eigen::Index>(kParallelFromLightLoops);
+}  // namespace
 namespace {
 
 // Where an open end looks for the stream that a tailwater must hold back (kernel supports inside the end): past a
@@ -120,7 +127,9 @@ void Simulation::compute_rates() {
   stats_.newton_iterations += s.newton_iterations;
   stats_.capped_particles += s.capped_particles;
   stats_.unconverged_summations += s.unconverged;
-  for (Eigen::Index i = 0; i < particles_.wetted_area.size(); ++i)
+  const Eigen::Index count = particles_.wetted_area.size();
+#pragma omp parallel for schedule(static) if (count > kLightLoopThreshold)
+  for (Eigen::Index i = 0; i < count; ++i)
     particles_.depth_m[i] = section_->depth_m(particles_.wetted_area[i], particles_.position_m[i]);
   refresh_ghost_fields(cloud, particles_);
   compute_accelerations(particles_, cloud, kernel_, *section_,
@@ -134,13 +143,27 @@ double Simulation::crossing_time_s(Eigen::Index i) const {
 }
 
 Eigen::Index Simulation::time_step_limiting_particle() const {
+  // The first particle with the shortest crossing time, as a serial scan finds it, for any number of threads: each
+  // thread finds the first minimum of its share, and the shares combine by time, then by index.
+  const Eigen::Index count = particles_.depth_m.size();
   Eigen::Index limiting = 0;
   double shortest = crossing_time_s(0);
-  for (Eigen::Index i = 1; i < particles_.depth_m.size(); ++i) {
-    const double time = crossing_time_s(i);
-    if (time < shortest) {
-      shortest = time;
-      limiting = i;
+#pragma omp parallel if (count > kLightLoopThreshold)
+  {
+    Eigen::Index local = -1;
+    double local_shortest = std::numeric_limits<double>::infinity();
+#pragma omp for schedule(static) nowait
+    for (Eigen::Index i = 0; i < count; ++i) {
+      const double time = crossing_time_s(i);
+      if (time < local_shortest) {
+        local_shortest = time;
+        local = i;
+      }
+    }
+#pragma omp critical
+    if (local >= 0 && (local_shortest < shortest || (local_shortest == shortest && local < limiting))) {
+      shortest = local_shortest;
+      limiting = local;
     }
   }
   return limiting;
@@ -170,8 +193,9 @@ void Simulation::step(double dt) {
   for (Eigen::Index i = 0; i < reference_length.size(); ++i)
     if (reference_length[i] == 0.0) reference_length[i] = p.smoothing_length_m[i];
   if (p.size() == 0) throw InstabilityError(fmt::format("t = {:.6g} s: every particle has left the channel", time_s_));
-  for (Eigen::Index i = 0; i < p.position_m.size(); ++i)
-    p.bed_elevation_m[i] = bathymetry_.elevation_m(p.position_m[i]);
+  const Eigen::Index count = p.position_m.size();
+#pragma omp parallel for schedule(static) if (count > kLightLoopThreshold)
+  for (Eigen::Index i = 0; i < count; ++i) p.bed_elevation_m[i] = bathymetry_.elevation_m(p.position_m[i]);
   p.sort_by_position();
   update_open_ends();
   compute_rates();
@@ -213,16 +237,27 @@ void Simulation::check_state() const {
         "smoothing length {:.3g} m); try a smaller numerics.cfl or more artificial viscosity",
         time_s_, stats_.steps, i, p.position_m[i], what, p.depth_m[i], p.velocity_m_per_s[i], p.smoothing_length_m[i]));
   };
-  for (Eigen::Index i = 0; i < p.position_m.size(); ++i) {
-    const double fields[] = {p.position_m[i], p.velocity_m_per_s[i], p.depth_m[i], p.acceleration_m_per_s2[i]};
-    const char* names[] = {"position", "velocity", "depth", "acceleration"};
-    for (int f = 0; f < 4; ++f)
-      if (!std::isfinite(fields[f])) fail(i, fmt::format("has a non-finite {}", names[f]));
-    if (p.depth_m[i] <= 0.0) fail(i, "has a depth that is not positive");
+  // What is wrong with particle i, if anything (nullptr: nothing).
+  const auto problem = [&](Eigen::Index i) -> const char* {
+    if (!std::isfinite(p.position_m[i])) return "has a non-finite position";
+    if (!std::isfinite(p.velocity_m_per_s[i])) return "has a non-finite velocity";
+    if (!std::isfinite(p.depth_m[i])) return "has a non-finite depth";
+    if (!std::isfinite(p.acceleration_m_per_s2[i])) return "has a non-finite acceleration";
+    if (p.depth_m[i] <= 0.0) return "has a depth that is not positive";
     // The ghosts mirror particles inside the channel; one outside a wall has gone through it.
     if ((left_wall && p.position_m[i] < 0.0) || (right_wall && p.position_m[i] > length))
-      fail(i, "has passed through a wall");
-  }
+      return "has passed through a wall";
+    return nullptr;
+  };
+  // The first particle with a problem, as a serial scan finds it, for any number of threads.
+  const Eigen::Index count = p.position_m.size();
+  Eigen::Index first_bad = count;
+#pragma omp parallel for schedule(static) \
+    reduction(min                         \
+              : first_bad) if (count > kLightLoopThreshold)
+  for (Eigen::Index i = 0; i < count; ++i)
+    if (problem(i) != nullptr && i < first_bad) first_bad = i;
+  if (first_bad < count) fail(first_bad, problem(first_bad));
 }
 
 void Simulation::advance_to(double end_time_s, const std::function<void(const Simulation&)>& on_step) {

@@ -18,10 +18,14 @@ void interaction_ranges(std::span<const double> x, std::span<const double> l, st
   const std::size_t n = x.size();
   // Own-support ranges of every entry.
   // Per-thread scratch kept between calls (called every step): no allocation once it has grown.
-  thread_local std::vector<IndexRange> own;
+  // The reference is what the OpenMP threads below share (a thread_local named inside the loop would be each
+  // worker's own, empty, copy).
+  thread_local std::vector<IndexRange> own_scratch;
+  std::vector<IndexRange>& own = own_scratch;
   own.resize(n);
-  IndexRange hint{0, 0};
-  for (std::size_t j = 0; j < n; ++j) own[j] = hint = range_within(x, x[j], Kernel::support_factor * l[j], hint);
+  // Each entry's walk starts at the entry itself, so the ranges are the same for any number of threads.
+#pragma omp parallel for schedule(static) if (n > kParallelFromLightLoops)
+  for (std::size_t j = 0; j < n; ++j) own[j] = range_within(x, x[j], Kernel::support_factor * l[j], {j, j + 1});
   // Entry i lies in own[j] for j in [first j with own[j].end > i, last j with own[j].begin <= i].
   // Prefix maxima of end and suffix minima of begin are monotone, so two pointers find both bounds.
   out.resize(count);

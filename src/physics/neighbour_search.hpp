@@ -16,6 +16,10 @@ struct IndexRange {
 // Particle loops are shared among OpenMP threads only from this many particles on: below it, starting the threads
 // costs more than they save.
 inline constexpr std::size_t kParallelFrom = 4096;
+// The same for the light loops (a few operations per particle: time step, checks, depth from area, ranges):
+// below this, a parallel region's start-up costs more than the loop (measured: 8,000 particles, 2 threads,
+// 3.8 s with these loops serial, 4.2 s with them shared from 4,096).
+inline constexpr std::size_t kParallelFromLightLoops = 65536;
 
 // Entries of the ascending positions with |x_j - x| < radius, walking from hint. Inline: it runs once per
 // particle and Newton iteration, inside the hottest loops.
