@@ -10,6 +10,7 @@
 #include "core/output_schedule.hpp"
 #include "core/simulation.hpp"
 #include "core/steady_state.hpp"
+#include "output/channel_placement.hpp"
 #include "output/flood_envelope.hpp"
 #include "output/georeference.hpp"
 #include "output/particle_writer.hpp"
@@ -93,45 +94,6 @@ RunOutputs output_paths(const Scene& scene, const std::filesystem::path& profile
   return paths;
 }
 
-namespace {
-
-// Where points along the channel lie: on the case's centreline (chainage scaled onto its length, which the case
-// reader has checked to agree within 0.1 %), or on a local straight line.
-struct ChannelPlacement {
-  std::optional<Centreline> centreline;
-  std::optional<CoordinateReferenceSystem> crs;
-  std::optional<GeographicTransform> to_lon_lat;
-  double scale = 1.0;  // polyline length / channel length
-
-  explicit ChannelPlacement(const Scene& scene) {
-    if (!scene.centreline) return;
-    centreline.emplace(scene.centreline->x_m, scene.centreline->y_m);
-    crs = describe_crs(scene.centreline->crs);
-    to_lon_lat.emplace(scene.centreline->crs);
-    scale = centreline->length_m() / scene.channel.length_m;
-  }
-
-  PlacedPoints place(std::span<const double> chainage_m) const {
-    PlacedPoints points;
-    for (const double s : chainage_m) {
-      if (!centreline) {
-        points.x_m.push_back(s);
-        points.y_m.push_back(0.0);
-        continue;
-      }
-      const auto [x, y] = centreline->point_at(s * scale);
-      const auto [lon, lat] = to_lon_lat->lon_lat(x, y);
-      points.x_m.push_back(x);
-      points.y_m.push_back(y);
-      points.lon_deg.push_back(lon);
-      points.lat_deg.push_back(lat);
-    }
-    return points;
-  }
-};
-
-}  // namespace
-
 RunReport run_scene(const Scene& scene, const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   const RunOutputs paths = output_paths(scene, options.output);
@@ -170,10 +132,10 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
   ProfileLayout layout;
   layout.chainage_m = output_chainage(scene, initial_spacing.minCoeff());
   layout.nodes = placement.place(layout.chainage_m);
-  layout.crs = placement.crs;
-  if (placement.centreline) {
-    layout.centreline_x_m = placement.centreline->x_m();
-    layout.centreline_y_m = placement.centreline->y_m();
+  layout.crs = placement.crs();
+  if (placement.centreline()) {
+    layout.centreline_x_m = placement.centreline()->x_m();
+    layout.centreline_y_m = placement.centreline()->y_m();
   } else {
     layout.centreline_x_m = {0.0, scene.channel.length_m};
     layout.centreline_y_m = {0.0, 0.0};
@@ -217,8 +179,8 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
   }
   const PlacedPoints station_places = placement.place(station_chainage);
   const auto define_crs = [&]() -> std::function<VariableId(NetcdfFile&)> {
-    if (!placement.crs) return {};
-    return [&](NetcdfFile& file) { return define_crs_variable(file, *placement.crs); };
+    if (!placement.crs()) return {};
+    return [&](NetcdfFile& file) { return define_crs_variable(file, *placement.crs()); };
   }();
   std::optional<StationWriter> station_writer;
   std::optional<SampleClock> station_clock, envelope_clock, particle_clock;
@@ -237,7 +199,7 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
   long long next_particle_id = 1;
   if (scene.output.particle_interval_s) {
     particle_writer.emplace(*paths.particles, metadata, settings, options.overwrite,
-                            placement.crs ? &*placement.crs : nullptr);
+                            placement.crs() ? &*placement.crs() : nullptr);
     particle_clock.emplace(*scene.output.particle_interval_s);
     // Ids live in a registered column, so they follow the particles through sorting and removal; an entrant from
     // an open end arrives with id 0 and is numbered at the next snapshot.
