@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <netcdf.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -97,6 +98,18 @@ VariableId define_float_field(NetcdfFile& file, std::string_view name, std::span
   file.define_quantization(variable, settings.significant_digits);
   file.define_fill_value(variable, field_fill_value);
   return variable;
+}
+
+VariableId define_wet_flag(NetcdfFile& file, std::span<const DimensionId> dimensions,
+                           std::span<const std::size_t> chunk_lengths, const WriterSettings& settings) {
+  const VariableId wet = file.define_variable("wet", NC_BYTE, dimensions);
+  file.define_chunking(wet, chunk_lengths);
+  if (settings.deflate_level > 0) file.define_compression(wet, /*shuffle=*/true, settings.deflate_level);
+  file.put_attribute(wet, "long_name", "wet/dry state");
+  file.put_attribute(wet, "units", "1");
+  file.put_attribute(wet, "flag_values", std::array<signed char, 2>{0, 1});
+  file.put_attribute(wet, "flag_meanings", "dry wet");
+  return wet;
 }
 
 }  // namespace swesph

@@ -55,4 +55,10 @@ inline constexpr float field_fill_value = -9999.0f;
 VariableId define_float_field(NetcdfFile& file, std::string_view name, std::span<const DimensionId> dimensions,
                               std::span<const std::size_t> chunk_lengths, const WriterSettings& settings);
 
+// The byte flag `wet` (flag_values 0 1, flag_meanings "dry wet", units "1"), chunked and deflated per settings. No
+// _FillValue: every point is either wet or dry, and a fill attribute would make xarray decode the flag to float
+// with NaN. CF gives it no standard name.
+VariableId define_wet_flag(NetcdfFile& file, std::span<const DimensionId> dimensions,
+                           std::span<const std::size_t> chunk_lengths, const WriterSettings& settings);
+
 }  // namespace swesph

@@ -231,15 +231,7 @@ void ProfileWriter::define_field_variables() {
   for (const ProfileField field : layout_.fields) {
     const FieldDescription entry = describe_field(field, metadata_.per_unit_width);
     if (entry.values == nullptr) {
-      // No _FillValue on the flag: every node is either wet or dry, and a fill attribute would make xarray decode
-      // the flag to float with NaN. CF gives it no standard name; units "1" marks it dimensionless.
-      const VariableId wet = file_.define_variable("wet", NC_BYTE, record_dimensions);
-      file_.define_chunking(wet, record_chunk);
-      if (settings_.deflate_level > 0) file_.define_compression(wet, /*shuffle=*/true, settings_.deflate_level);
-      file_.put_attribute(wet, "long_name", entry.long_name);
-      file_.put_attribute(wet, "units", "1");
-      file_.put_attribute(wet, "flag_values", std::array<signed char, 2>{0, 1});
-      file_.put_attribute(wet, "flag_meanings", "dry wet");
+      const VariableId wet = define_wet_flag(file_, record_dimensions, record_chunk, settings_);
       put_node_attributes(wet);
       field_variables_.push_back(wet);
       continue;

@@ -310,15 +310,7 @@ void StationWriter::define_header(std::span<const Station> stations, const Place
     field_variables_.push_back(variable);
   }
 
-  // No _FillValue on the flag: every station is either wet or dry, and a fill attribute would make xarray decode
-  // it to float with NaN.
-  wet_variable_ = file_.define_variable("wet", NC_BYTE, record_dimensions);
-  file_.define_chunking(wet_variable_, record_chunk);
-  if (settings_.deflate_level > 0) file_.define_compression(wet_variable_, /*shuffle=*/true, settings_.deflate_level);
-  file_.put_attribute(wet_variable_, "long_name", "wet/dry state");
-  file_.put_attribute(wet_variable_, "units", "1");
-  file_.put_attribute(wet_variable_, "flag_values", std::array<signed char, 2>{0, 1});
-  file_.put_attribute(wet_variable_, "flag_meanings", "dry wet");
+  wet_variable_ = define_wet_flag(file_, record_dimensions, record_chunk, settings_);
   file_.put_attribute(wet_variable_, "cell_methods", "time: point");
   file_.put_attribute(wet_variable_, "coordinates", coordinates);
   if (!grid_mapping.empty()) file_.put_attribute(wet_variable_, "grid_mapping", grid_mapping);

@@ -606,11 +606,18 @@ class CaseReader {
     const std::string where = at_value(path, *node);
     const std::string allowed = join_quoted(spec.choices, "\"");
     if (!node->is_string()) fail_type(where, path, *node, fmt::format("one of {}", allowed));
-    const std::string& value = node->as_string()->get();
+    return allowed_choice(spec, node->as_string()->get(), where, path);
+  }
+
+  // `value` as one of spec.choices (a view into the parameter table), or an error naming what is allowed and the
+  // nearest choice. `shown_path` differs from spec.path for array elements.
+  std::string_view allowed_choice(const ParameterSpec& spec, const std::string& value, const std::string& where,
+                                  std::string_view shown_path) const {
     const auto found = std::find(spec.choices.begin(), spec.choices.end(), value);
     if (found == spec.choices.end()) {
       const auto suggestion = nearest(value, spec.choices);
-      fail(where, fmt::format("{} = \"{}\" is not an allowed value; allowed: {}{}", path, value, allowed,
+      fail(where, fmt::format("{} = \"{}\" is not an allowed value; allowed: {}{}", shown_path, value,
+                              join_quoted(spec.choices, "\""),
                               suggestion ? fmt::format("; did you mean \"{}\"?", *suggestion) : ""));
     }
     return *found;
@@ -653,12 +660,7 @@ class CaseReader {
       if (!element.is_string()) fail_type(element_where, shown, element, "a string");
       const std::string& value = element.as_string()->get();
       if (value.empty()) fail(element_where, fmt::format("{} is empty; allowed: a non-empty string", shown));
-      if (!spec.choices.empty() && std::find(spec.choices.begin(), spec.choices.end(), value) == spec.choices.end()) {
-        const auto suggestion = nearest(value, spec.choices);
-        fail(element_where, fmt::format("{} = \"{}\" is not an allowed value; allowed: {}{}", shown, value,
-                                        join_quoted(spec.choices, "\""),
-                                        suggestion ? fmt::format("; did you mean \"{}\"?", *suggestion) : ""));
-      }
+      if (!spec.choices.empty()) allowed_choice(spec, value, element_where, shown);
       values.push_back(value);
     }
     return values;
