@@ -228,8 +228,19 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
   };
   // Samples are taken at the current state when due: at t = 0, after every step, and (final) at the last record,
   // so that the end of the run is always sampled. They never shorten a step.
-  const auto take_due_samples = [&](bool final) {
+  // grid: the output grid at this time if the caller has it already; each interpolation is done at most once.
+  const auto take_due_samples = [&](bool final, const ProfileFields* grid) {
     const double now = sim.time_s();
+    std::optional<ProfileFields> grid_here, at_stations;
+    const auto grid_fields = [&]() -> const ProfileFields& {
+      if (grid != nullptr) return *grid;
+      if (!grid_here) grid_here = grid_now();
+      return *grid_here;
+    };
+    const auto station_fields = [&]() -> const ProfileFields& {
+      if (!at_stations) at_stations = fields_at(station_chainage);
+      return *at_stations;
+    };
     const auto take = [&](std::optional<SampleClock>& clock, const auto& sample) {
       if (!clock) return;
       if (clock->due(now) || (final && (!clock->taken_any() || clock->last_taken_s() < now))) {
@@ -237,14 +248,14 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
         clock->take(now);
       }
     };
-    take(station_clock, [&] { station_writer->write_record(now, fields_at(station_chainage)); });
+    take(station_clock, [&] { station_writer->write_record(now, station_fields()); });
     take(envelope_clock, [&] {
-      node_envelope->add(now, grid_now());
-      if (station_envelope) station_envelope->add(now, fields_at(station_chainage));
+      node_envelope->add(now, grid_fields());
+      if (station_envelope) station_envelope->add(now, station_fields());
     });
     take(particle_clock, write_particles);
   };
-  const auto on_step = [&](const Simulation&) { take_due_samples(false); };
+  const auto on_step = [&](const Simulation&) { take_due_samples(false, nullptr); };
 
   // With [steady], the run samples the grid every window / 20 (landing on those times, as it always has) and
   // stops at the first steady window: that record is the last.
@@ -257,26 +268,30 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
 
   std::size_t next_record = 0;
   try {
-    take_due_samples(false);
+    take_due_samples(false, nullptr);
     while (next_record < times.size()) {
       const double next = steady_clock ? std::min(times[next_record], steady_clock->next_s()) : times[next_record];
       if (next > sim.time_s()) sim.advance_to(next, on_step);
       const double now = sim.time_s();
+      std::optional<ProfileFields> grid_at_now;  // interpolated once, for whatever needs it at this time
+      const auto grid = [&]() -> const ProfileFields& {
+        if (!grid_at_now) grid_at_now = grid_now();
+        return *grid_at_now;
+      };
       if (steady_clock && steady_clock->due(now)) {
-        monitor->add_sample(now, grid_now());
+        monitor->add_sample(now, grid());
         steady_clock->take(now);
       }
       const bool steady_now = monitor && monitor->steady();
       if (times[next_record] > now && !steady_now) continue;
       ++next_record;
       const bool last = next_record == times.size() || steady_now;
-      if (last) take_due_samples(true);
-      const ProfileFields grid = grid_now();
-      writer.write_record(now, grid, {sim.ledger().current, sim.ledger().inflow(), sim.ledger().outflow()});
+      if (last) take_due_samples(true, &grid());
+      writer.write_record(now, grid(), {sim.ledger().current, sim.ledger().inflow(), sim.ledger().outflow()});
       // A steady solution describes the end of the run only.
       RecordReport record;
       record.time_s = now;
-      report.records.push_back(!ref.steady || last ? compare(sim, ref, alternative, chainage, grid) : record);
+      report.records.push_back(!ref.steady || last ? compare(sim, ref, alternative, chainage, grid()) : record);
       if (steady_now) break;
     }
   } catch (const InstabilityError& e) {
