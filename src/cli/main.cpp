@@ -27,6 +27,7 @@
 #include "core/scene_validate.hpp"
 #include "core/sweep_emit.hpp"
 #include "core/sweep_index.hpp"
+#include "output/checkpoint_file.hpp"
 #include "output/netcdf_file.hpp"
 #include "scene/case_file.hpp"
 #include "scene/parameter_table.hpp"
@@ -112,6 +113,16 @@ int main(int argc, char** argv) {
   run->add_flag("--overwrite", overwrite, "Replace the output file if it exists.");
   bool quiet = false;
   run->add_flag("--quiet", quiet, "No progress display and no summary (errors are still reported).");
+  std::string restart_path;
+  run->add_option("--restart", restart_path,
+                  "Go on from this checkpoint (<output>_checkpoint.nc, written every output.checkpoint_interval and "
+                  "when a run is stopped) with the same case, --set options and -o: the run continues its files "
+                  "and ends as if it had never stopped.");
+  double stop_at_s = 0.0;
+  run->add_option("--stop-at", stop_at_s,
+                  "Stop at the first step end at or after this simulated time (s), with a checkpoint, as a signal "
+                  "would; go on later with --restart.")
+      ->check(CLI::PositiveNumber);
 
   CLI::App* check = app.add_subcommand("check", "Validate a case file without running it.");
   check->add_option("case", case_path, "Case file (TOML).");
@@ -309,12 +320,20 @@ int main(int argc, char** argv) {
     std::signal(SIGINT, request_stop);
     std::signal(SIGTERM, request_stop);
     options.stop_signal = &stop_signal;
+    if (!restart_path.empty()) options.restart = restart_path;
+    if (run->count("--stop-at") != 0) options.stop_at_s = stop_at_s;
     const swesph::RunReport report = swesph::run_scene(scene, options);
     if (!quiet) std::cout << swesph::format_report(report);
     if (report.interrupted) {
+      // The command that goes on: this one, with --restart and without --stop-at or --overwrite.
+      std::string resume = "swesph run";
+      if (!case_path.empty()) resume += " " + swesph::shell_word(case_path);
+      resume += " -o " + swesph::shell_word(options.output.string());
+      for (const std::string& o : overrides) resume += " --set " + swesph::shell_word(o);
+      resume += " --restart " + swesph::shell_word(report.checkpoint->string());
       std::cerr << "swesph run: " << *report.interrupted << "; the files end there (" << options.output.string()
-                << "); to go on, run the case again (restarting from a checkpoint is not available yet)\n";
-      return 128 + report.stop_signal;
+                << "); to go on: " << resume << "\n";
+      return report.stop_signal != 0 ? 128 + report.stop_signal : 0;
     }
     if (report.failure && quiet) std::cerr << "FAILED: " << *report.failure << "\n";
     return report.failure ? exit_unstable : 0;
@@ -331,6 +350,9 @@ int main(int argc, char** argv) {
     std::cerr << "error: " << e.what() << "\n";
     return exit_bad_input;
   } catch (const swesph::ValidateInputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return exit_bad_input;
+  } catch (const swesph::CheckpointError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return exit_bad_input;
   } catch (const swesph::OutputError& e) {

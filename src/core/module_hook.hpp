@@ -30,6 +30,9 @@
 
 namespace swesph {
 
+class CheckpointWriter;
+class CheckpointReader;
+
 // The flow as a module sees it after a step (or at attach): read-only.
 struct FlowView {
   const ParticleSet& particles;  // sorted by position
@@ -96,6 +99,12 @@ class StepHook {
   }
   virtual std::vector<ModuleScalar> scalars() const { return {}; }
   virtual std::string summary() const { return {}; }
+
+  // Checkpoints (output/checkpoint_file.hpp): everything the module holds beyond its particle columns (which the
+  // core saves), under names starting with prefix, so that a restarted run goes on bit for bit. No default: a
+  // module with state that forgot it would restart wrong without a word.
+  virtual void save_state(CheckpointWriter& checkpoint, const std::string& prefix) const = 0;
+  virtual void restore_state(const CheckpointReader& checkpoint, const std::string& prefix) = 0;
 };
 
 // Where a module's table came from, for its error messages ("case.toml:12:3: ...").

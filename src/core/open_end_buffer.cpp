@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "output/checkpoint_file.hpp"
+
 namespace swesph {
 
 OpenEndBuffer::OpenEndBuffer(EndSide side, double end_position_m, double spawn_spacing_m, double smoothing_ratio)
@@ -156,6 +158,22 @@ EndState interior_state(const ParticleSet& fluid, EndSide side, double end_posit
   }
   if (!(weight_sum > 0.0)) return {};  // no water within reach of the end: dry
   return {depth_sum / weight_sum, velocity_sum / weight_sum};
+}
+
+void OpenEndBuffer::save(CheckpointWriter& checkpoint, const std::string& prefix) const {
+  buffer_.save(checkpoint, prefix + "particles.");
+  checkpoint.put(prefix + "condition.depth_m", condition_.state.depth_m);
+  checkpoint.put(prefix + "condition.velocity_m_per_s", condition_.state.velocity_m_per_s);
+  checkpoint.put_integer(prefix + "condition.regime", static_cast<long long>(condition_.regime));
+  checkpoint.put_integer(prefix + "condition.critical_limited", condition_.critical_limited ? 1 : 0);
+}
+
+void OpenEndBuffer::restore(const CheckpointReader& checkpoint, const std::string& prefix) {
+  buffer_.restore(checkpoint, prefix + "particles.");
+  condition_.state.depth_m = checkpoint.number(prefix + "condition.depth_m");
+  condition_.state.velocity_m_per_s = checkpoint.number(prefix + "condition.velocity_m_per_s");
+  condition_.regime = static_cast<EndRegime>(checkpoint.integer(prefix + "condition.regime"));
+  condition_.critical_limited = checkpoint.integer(prefix + "condition.critical_limited") != 0;
 }
 
 }  // namespace swesph

@@ -46,6 +46,10 @@ class OpenEndBuffer {
   void update(const EndCondition& condition, const ParticleSet& fluid, const CrossSection& section,
               const Bathymetry& bathymetry);
 
+  // The buffer particles and the condition they carry, under prefix (output/checkpoint_file.hpp), and back.
+  void save(CheckpointWriter& checkpoint, const std::string& prefix) const;
+  void restore(const CheckpointReader& checkpoint, const std::string& prefix);
+
  private:
   double outward_distance(double x) const { return outward_normal(side_) * (x - end_m_); }
   double layer_depth_m(const ParticleSet& fluid, double spacing_m, double smoothing_length_m) const;

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "output/checkpoint_file.hpp"
+
 namespace swesph {
 
 std::vector<double> record_times(const Scene& scene) {
@@ -34,6 +36,18 @@ void SampleClock::take(double time_s) {
   last_taken_s_ = time_s;
   taken_any_ = true;
   next_ = std::max(next_ + 1, static_cast<long long>(std::floor(time_s / interval_s_ + 1e-9)) + 1);
+}
+
+void SampleClock::save(CheckpointWriter& checkpoint, const std::string& prefix) const {
+  checkpoint.put_integer(prefix + "next", next_);
+  checkpoint.put(prefix + "last_taken_s", last_taken_s_);
+  checkpoint.put_integer(prefix + "taken_any", taken_any_ ? 1 : 0);
+}
+
+void SampleClock::restore(const CheckpointReader& checkpoint, const std::string& prefix) {
+  next_ = checkpoint.integer(prefix + "next");
+  last_taken_s_ = checkpoint.number(prefix + "last_taken_s");
+  taken_any_ = checkpoint.integer(prefix + "taken_any") != 0;
 }
 
 }  // namespace swesph

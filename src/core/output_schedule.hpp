@@ -4,11 +4,15 @@
 // 0, interval, 2 interval, ... and are taken at the first step end at or after each due time, so that asking for
 // an output never changes the time steps, and hence the solution; the final state is always sampled.
 #pragma once
+#include <string>
 #include <vector>
 
 #include "scene/scene.hpp"
 
 namespace swesph {
+
+class CheckpointWriter;
+class CheckpointReader;
 
 std::vector<double> record_times(const Scene& scene);
 
@@ -23,6 +27,9 @@ class SampleClock {
   double next_s() const { return static_cast<double>(next_) * interval_s_; }
   double last_taken_s() const { return last_taken_s_; }
   bool taken_any() const { return taken_any_; }
+  // For checkpoints (output/checkpoint_file.hpp), under prefix.
+  void save(CheckpointWriter& checkpoint, const std::string& prefix) const;
+  void restore(const CheckpointReader& checkpoint, const std::string& prefix);
 
  private:
   double tolerance() const { return 1e-9 * interval_s_; }

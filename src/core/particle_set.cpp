@@ -1,8 +1,12 @@
 #include "core/particle_set.hpp"
 
+#include <fmt/format.h>
+
 #include <array>
 #include <numeric>
 #include <stdexcept>
+
+#include "output/checkpoint_file.hpp"
 
 namespace swesph {
 
@@ -14,6 +18,9 @@ constexpr std::array<Eigen::ArrayXd ParticleSet::*, 10> kCoreColumns{
     &ParticleSet::wetted_area,          &ParticleSet::depth_m,          &ParticleSet::smoothing_length_m,
     &ParticleSet::smoothing_constant,   &ParticleSet::grad_h_omega,     &ParticleSet::bed_elevation_m,
     &ParticleSet::acceleration_m_per_s2};
+constexpr std::array<const char*, 10> kCoreColumnNames{
+    "position_m",         "velocity_m_per_s", "volume",          "wetted_area", "depth_m", "smoothing_length_m",
+    "smoothing_constant", "grad_h_omega",     "bed_elevation_m", "acceleration_m_per_s2"};
 
 }  // namespace
 
@@ -91,6 +98,30 @@ void ParticleSet::sort_by_position() {
     order[j] = key;
   }
   reorder(order);
+}
+
+void ParticleSet::save(CheckpointWriter& checkpoint, const std::string& prefix) const {
+  const auto span_of = [](const Eigen::ArrayXd& c) { return std::span(c.data(), static_cast<std::size_t>(c.size())); };
+  for (std::size_t k = 0; k < kCoreColumns.size(); ++k)
+    checkpoint.put(prefix + kCoreColumnNames[k], span_of(this->*kCoreColumns[k]));
+  for (const auto& [name, c] : extra_) checkpoint.put(prefix + name, span_of(c));
+}
+
+void ParticleSet::restore(const CheckpointReader& checkpoint, const std::string& prefix) {
+  const auto load = [&](const std::string& name, Eigen::ArrayXd& column) {
+    const std::vector<double>& values = checkpoint.array(prefix + name);
+    column = Eigen::Map<const Eigen::ArrayXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+  };
+  for (std::size_t k = 0; k < kCoreColumns.size(); ++k) load(kCoreColumnNames[k], this->*kCoreColumns[k]);
+  for (const std::string& name : checkpoint.arrays_under(prefix)) {
+    bool core = false;
+    for (const char* core_name : kCoreColumnNames) core = core || name == core_name;
+    if (!core) load(name, extra_[name]);
+  }
+  for (const auto& [name, c] : extra_)
+    if (c.size() != position_m.size())
+      throw CheckpointError(fmt::format("checkpoint '{}': column {}{} has {} entries, not {}",
+                                        checkpoint.path().string(), prefix, name, c.size(), position_m.size()));
 }
 
 }  // namespace swesph

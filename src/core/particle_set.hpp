@@ -10,6 +10,9 @@
 
 namespace swesph {
 
+class CheckpointWriter;
+class CheckpointReader;
+
 class ParticleSet {
  public:
   // Core columns (SI units). Volume is m^3 in a channel of width B, m^2 per unit width.
@@ -35,6 +38,11 @@ class ParticleSet {
   void reorder(std::span<const std::size_t> permutation);
   // Restore ascending position order. Particles move little per step, so insertion sort is O(N) here.
   void sort_by_position();
+
+  // Every column, core and registered, as checkpoint arrays named prefix + column name; and back, replacing the
+  // whole set (registered columns the checkpoint holds and this set lacks are registered).
+  void save(CheckpointWriter& checkpoint, const std::string& prefix) const;
+  void restore(const CheckpointReader& checkpoint, const std::string& prefix);
 
  private:
   template <class F>

@@ -12,6 +12,7 @@
 #include "core/run_progress.hpp"
 #include "core/simulation.hpp"
 #include "core/steady_state.hpp"
+#include "output/checkpoint_file.hpp"
 #include "output/channel_placement.hpp"
 #include "output/flood_envelope.hpp"
 #include "output/georeference.hpp"
@@ -79,6 +80,43 @@ void write_particle_snapshot(const std::filesystem::path& path, const Simulation
                        p.bed_elevation_m[i], p.acceleration_m_per_s2[i]);
 }
 
+// What a checkpoint says about the case that wrote it, and the check that a restart runs that case: the same case
+// text (by its SHA-256) and the same --set overrides, so that the run it continues is the run it was.
+std::string joined_overrides(const Scene& scene) {
+  std::string text;
+  for (const std::string& o : scene.overrides) text += (text.empty() ? "" : "\n") + o;
+  return text;
+}
+
+void put_checkpoint_case(CheckpointWriter& checkpoint, const Scene& scene) {
+  checkpoint.put_text("case.scene_name", scene.name);
+  checkpoint.put_text("case.file", scene.source_file);
+  checkpoint.put_text("case.sha256", scene.source_sha256);
+  checkpoint.put_text("case.overrides", joined_overrides(scene));
+  checkpoint.put_text("swesph_version", SWESPH_VERSION);
+}
+
+void check_checkpoint_case(const CheckpointReader& checkpoint, const Scene& scene) {
+  const std::string file = checkpoint.text("case.file");
+  if (checkpoint.text("case.sha256") != scene.source_sha256)
+    throw CheckpointError(fmt::format("checkpoint '{}' was written by case '{}' (SHA-256 {}); '{}' is not that case "
+                                      "(SHA-256 {}): restart with the case file as it was",
+                                      checkpoint.path().string(), file, checkpoint.text("case.sha256"),
+                                      scene.source_file, scene.source_sha256));
+  if (checkpoint.text("case.overrides") != joined_overrides(scene)) {
+    const auto listed = [](const std::string& text) {
+      std::string words = text;
+      for (char& c : words)
+        if (c == '\n') c = ' ';
+      return words.empty() ? std::string("none") : "--set " + words;
+    };
+    throw CheckpointError(fmt::format("checkpoint '{}' was written with overrides {}, this run has {}: restart with "
+                                      "the same --set options",
+                                      checkpoint.path().string(), listed(checkpoint.text("case.overrides")),
+                                      listed(joined_overrides(scene))));
+  }
+}
+
 }  // namespace
 
 std::vector<double> output_chainage(const Scene& scene, double finest_particle_spacing_m) {
@@ -104,6 +142,7 @@ RunOutputs output_paths(const Scene& scene, const std::filesystem::path& profile
   if (scene.stations) paths.stations = companion_path(profile, "stations");
   if (scene.envelope) paths.envelope = companion_path(profile, "envelope");
   if (scene.output.particle_interval_s) paths.particles = companion_path(profile, "particles");
+  paths.checkpoint = companion_path(profile, "checkpoint");
   return paths;
 }
 
@@ -113,14 +152,21 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
   // Refuse before anything is simulated or written: one existing output keeps every file untouched.
   std::filesystem::path failure_snapshot = companion_path(options.output, "failure_particles");
   failure_snapshot.replace_extension(".csv");
-  for (const auto& path :
-       {std::optional(paths.profile), paths.stations, paths.envelope, paths.particles, std::optional(failure_snapshot)})
-    if (path) refuse_existing_output(*path, options.overwrite);
+  // A restart goes on writing the files of the run that wrote the checkpoint; a new run writes none over.
+  std::optional<CheckpointReader> restart;
+  if (options.restart) {
+    restart.emplace(*options.restart);
+    check_checkpoint_case(*restart, scene);
+  }
+  if (!restart)
+    for (const auto& path : {std::optional(paths.profile), paths.stations, paths.envelope, paths.particles,
+                             std::optional(failure_snapshot), std::optional(paths.checkpoint)})
+      if (path) refuse_existing_output(*path, options.overwrite);
   const std::vector<double> times = record_times(scene);
-  if (options.overwrite) {
+  if (options.overwrite && !restart) {
     // An earlier run's companions would sit beside this run's files as if they were its own (an old envelope
     // beside a killed run's partial files, gauges this case no longer has): --overwrite replaces the whole set.
-    for (const char* suffix : {"stations", "envelope", "particles"}) {
+    for (const char* suffix : {"stations", "envelope", "particles", "checkpoint"}) {
       std::error_code ignored;
       std::filesystem::remove(companion_path(options.output, suffix), ignored);
     }
@@ -194,7 +240,14 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
   const WriterSettings settings{scene.output.deflate_level, scene.output.significant_digits, scene.output.sync_every};
   // The writer keeps the layout (node coordinates and bed); the rest of the run reads it from there, so that the
   // output grid is held once (at 1,000,000 particles it has about 2,000,000 nodes).
-  ProfileWriter writer(paths.profile, std::move(layout), metadata, settings, options.overwrite);
+  // Where each file stood at the checkpoint (restart only).
+  const auto resume_point = [&](const std::string& file) {
+    return ResumePoint{static_cast<std::size_t>(restart->integer("run." + file + ".records")),
+                       restart->number("run." + file + ".last_time_s")};
+  };
+  ProfileWriter writer = restart ? ProfileWriter(paths.profile, std::move(layout), metadata, settings,
+                                                 resume_point("profile"))
+                                 : ProfileWriter(paths.profile, std::move(layout), metadata, settings, options.overwrite);
   const std::vector<double>& chainage = writer.layout().chainage_m;
   report.grid_points = chainage.size();
 
@@ -243,8 +296,11 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
   std::optional<StationWriter> station_writer;
   std::optional<SampleClock> station_clock, envelope_clock, particle_clock;
   if (scene.stations) {
-    station_writer.emplace(*paths.stations, stations, &station_places, define_crs, metadata, settings,
-                           options.overwrite, station_extras);
+    if (restart)
+      station_writer.emplace(*paths.stations, stations, metadata, settings, station_extras, resume_point("stations"));
+    else
+      station_writer.emplace(*paths.stations, stations, &station_places, define_crs, metadata, settings,
+                             options.overwrite, station_extras);
     station_clock.emplace(scene.stations->interval_s);
   }
   std::optional<FloodEnvelope> node_envelope, station_envelope;
@@ -256,8 +312,15 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
   std::optional<ParticleTrajectoryWriter> particle_writer;
   long long next_particle_id = 1;
   if (scene.output.particle_interval_s) {
-    particle_writer.emplace(*paths.particles, metadata, settings, options.overwrite,
-                            placement.crs() ? &*placement.crs() : nullptr);
+    if (restart)
+      particle_writer.emplace(*paths.particles, settings, placement.crs().has_value(),
+                              ParticleTrajectoryWriter::Resume{
+                                  resume_point("particles"),
+                                  static_cast<std::size_t>(restart->integer("run.particles.observations")),
+                                  static_cast<std::size_t>(restart->integer("run.particles.trajectories"))});
+    else
+      particle_writer.emplace(*paths.particles, metadata, settings, options.overwrite,
+                              placement.crs() ? &*placement.crs() : nullptr);
     particle_clock.emplace(*scene.output.particle_interval_s);
     // Ids live in a registered column, so they follow the particles through sorting and removal; an entrant from
     // an open end arrives with id 0 and is numbered at the next snapshot.
@@ -287,7 +350,9 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
   // Samples are taken at the current state when due: at t = 0, after every step, and (final) at the last record,
   // so that the end of the run is always sampled. They never shorten a step.
   // grid: the output grid at this time if the caller has it already; each interpolation is done at most once.
-  const auto take_due_samples = [&](bool final, const ProfileFields* grid) {
+  // particles: false at a stop, which leaves the particle file at its last due snapshot (a restart, going on from
+  // the stop's checkpoint, appends the next one in its place).
+  const auto take_due_samples = [&](bool final, const ProfileFields* grid, bool particles = true) {
     const double now = sim.time_s();
     std::optional<ProfileFields> grid_here, at_stations;
     const auto grid_fields = [&]() -> const ProfileFields& {
@@ -312,14 +377,7 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
       node_envelope->add(now, grid_fields());
       if (station_envelope) station_envelope->add(now, station_fields());
     });
-    take(particle_clock, write_particles);
-  };
-  // A signal (SIGINT, SIGTERM) is honoured at the end of the step under way: the state is whole there.
-  struct Interrupted {};
-  const auto on_step = [&](const Simulation&) {
-    take_due_samples(false, nullptr);
-    if (options.progress) options.progress->update(sim);
-    if (options.stop_signal && options.stop_signal->load() != 0) throw Interrupted{};
+    if (particles) take(particle_clock, write_particles);
   };
 
   // With [steady], the run samples the grid every window / 20 (landing on those times, as it always has) and
@@ -330,10 +388,81 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
     monitor.emplace(*scene.steady, chainage.size());
     steady_clock.emplace(monitor->sample_interval_s(), 1);  // the first sample after one interval
   }
-
   std::size_t next_record = 0;
-  try {
+
+  // A checkpoint: the simulation and everything of the run that carries from one step to the next (clocks,
+  // envelopes, the steady windows, where each file stands), taken at the end of a step with every file synced, so
+  // that the files hold all the checkpoint counts. Restored below when restarting.
+  const auto clocks = [&] {
+    return std::array{std::pair{"run.station_clock.", &station_clock}, std::pair{"run.envelope_clock.", &envelope_clock},
+                      std::pair{"run.particle_clock.", &particle_clock}, std::pair{"run.steady_clock.", &steady_clock}};
+  };
+  const auto write_checkpoint = [&] {
+    CheckpointWriter checkpoint;
+    put_checkpoint_case(checkpoint, scene);
+    sim.save_state(checkpoint);
+    checkpoint.put_integer("run.next_record", static_cast<long long>(next_record));
+    checkpoint.put_integer("run.next_particle_id", next_particle_id);
+    for (const auto& [prefix, clock] : clocks())
+      if (*clock) (*clock)->save(checkpoint, prefix);
+    if (node_envelope) node_envelope->save(checkpoint, "run.node_envelope.");
+    if (station_envelope) station_envelope->save(checkpoint, "run.station_envelope.");
+    if (monitor) monitor->save(checkpoint, "run.steady_monitor.");
+    const auto file_position = [&](const std::string& file, std::size_t records, double last_time_s) {
+      checkpoint.put_integer("run." + file + ".records", static_cast<long long>(records));
+      checkpoint.put("run." + file + ".last_time_s", last_time_s);
+    };
+    writer.sync();
+    file_position("profile", writer.records_written(), writer.last_time_s());
+    if (station_writer) {
+      station_writer->sync();
+      file_position("stations", station_writer->records_written(), station_writer->last_time_s());
+    }
+    if (particle_writer) {
+      particle_writer->sync();
+      file_position("particles", particle_writer->records_written(), particle_writer->last_time_s());
+      checkpoint.put_integer("run.particles.observations",
+                             static_cast<long long>(particle_writer->observations_written()));
+      checkpoint.put_integer("run.particles.trajectories", static_cast<long long>(particle_writer->trajectories()));
+    }
+    checkpoint.write(paths.checkpoint);
+    report.checkpoint = paths.checkpoint;
+    report.checkpoint_time_s = sim.time_s();
+  };
+  if (restart) {
+    sim.restore_state(*restart);
+    next_record = static_cast<std::size_t>(restart->integer("run.next_record"));
+    next_particle_id = restart->integer("run.next_particle_id");
+    for (const auto& [prefix, clock] : clocks())
+      if (*clock) (*clock)->restore(*restart, prefix);
+    if (node_envelope) node_envelope->restore(*restart, "run.node_envelope.");
+    if (station_envelope) station_envelope->restore(*restart, "run.station_envelope.");
+    if (monitor) monitor->restore(*restart, "run.steady_monitor.");
+    report.restarted_from_s = sim.time_s();
+  }
+  std::optional<SampleClock> checkpoint_clock;
+  if (scene.output.checkpoint_interval_s) {
+    checkpoint_clock.emplace(*scene.output.checkpoint_interval_s, 1);
+    if (restart) checkpoint_clock->take(sim.time_s());  // the next one an interval after the checkpoint
+  }
+
+  // A signal (SIGINT, SIGTERM) or the --stop-at time is honoured at the end of the step under way: the state is
+  // whole there.
+  struct Interrupted {};
+  const auto on_step = [&](const Simulation&) {
     take_due_samples(false, nullptr);
+    if (options.progress) options.progress->update(sim);
+    const bool stop = (options.stop_signal && options.stop_signal->load() != 0) ||
+                      (options.stop_at_s && sim.time_s() >= *options.stop_at_s);
+    if (checkpoint_clock && checkpoint_clock->due(sim.time_s()) && !stop) {
+      write_checkpoint();
+      checkpoint_clock->take(sim.time_s());
+    }
+    if (stop) throw Interrupted{};
+  };
+
+  try {
+    if (!restart) take_due_samples(false, nullptr);  // a restarted run took them when it first ran
     while (next_record < times.size()) {
       const double next = steady_clock ? std::min(times[next_record], steady_clock->next_s()) : times[next_record];
       if (next > sim.time_s()) sim.advance_to(next, on_step);
@@ -366,14 +495,18 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
     report.failure_snapshot = failure_snapshot;
     write_particle_snapshot(failure_snapshot, sim);
   } catch (const Interrupted&) {
-    // Finish as a run that ended here: a last record of the state now, every file closed and stamped.
-    report.stop_signal = options.stop_signal->load();
+    // A checkpoint of the state now, to restart from; then finish as a run that ended here: a last record of the
+    // state now, every file closed and stamped.
+    write_checkpoint();
+    report.stop_signal = options.stop_signal ? options.stop_signal->load() : 0;
     const double now = sim.time_s();
-    report.interrupted =
-        fmt::format("interrupted by signal {} at t = {:.6g} s (step {})", report.stop_signal, now, sim.stats().steps);
-    if (report.records.empty() || now > report.records.back().time_s) {
+    report.interrupted = report.stop_signal != 0 ? fmt::format("interrupted by signal {} at t = {:.6g} s (step {})",
+                                                               report.stop_signal, now, sim.stats().steps)
+                                                 : fmt::format("stopped at t = {:.6g} s (step {}) as --stop-at asked",
+                                                               now, sim.stats().steps);
+    if (writer.records_written() == 0 || now > writer.last_time_s()) {
       const ProfileFields grid = grid_now();
-      take_due_samples(true, &grid);
+      take_due_samples(true, &grid, /*particles=*/false);
       writer.write_record(now, grid, {sim.ledger().current, sim.ledger().inflow(), sim.ledger().outflow()},
                           module_fields_at(chainage), module_scalars());
       report.records.push_back(compare(sim, ref, alternative, chainage, grid));
@@ -398,7 +531,7 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
     write_envelope_file(*paths.envelope, chainage, *node_envelope, stations,
                         station_envelope ? &*station_envelope : nullptr,
                         {&writer.layout().nodes, stations.empty() ? nullptr : &station_places, define_crs}, metadata,
-                        settings, options.overwrite);
+                        settings, options.overwrite || restart.has_value());
   }
 
   const ParticleSet& p = sim.particles();
@@ -503,9 +636,12 @@ std::string format_report(const RunReport& r) {
     if (path) s += fmt::format("        {}\n", path->string());
   if (r.failure) s += "FAILED: " + *r.failure + "\n";
   if (r.failure_snapshot) s += fmt::format("the particles at the failure: {}\n", r.failure_snapshot->string());
+  if (r.restarted_from_s) s += fmt::format("restarted from a checkpoint at t = {:.9g} s\n", *r.restarted_from_s);
   if (r.interrupted)
     s += fmt::format("INTERRUPTED: {}; every file is closed, the last record is the state at that time\n",
                      *r.interrupted);
+  if (r.checkpoint)
+    s += fmt::format("checkpoint at t = {:.9g} s: {}\n", *r.checkpoint_time_s, r.checkpoint->string());
   return s;
 }
 

@@ -33,6 +33,7 @@ struct SteadyReport {
 struct RunOutputs {
   std::filesystem::path profile;
   std::optional<std::filesystem::path> stations, envelope, particles;
+  std::filesystem::path checkpoint;  // <stem>_checkpoint.nc: written every output.checkpoint_interval and at a stop
 };
 RunOutputs output_paths(const Scene& scene, const std::filesystem::path& profile);
 
@@ -57,7 +58,10 @@ struct RunReport {
   std::optional<std::string> failure;  // an instability diagnosis; the records before it were written
   std::optional<std::filesystem::path> failure_snapshot;  // the particles as they were when it failed (CSV)
   std::optional<std::string> interrupted;                 // stopped by a signal: a last record at that time
-  int stop_signal = 0;
+  int stop_signal = 0;                                    // 0 when --stop-at stopped it
+  std::optional<std::filesystem::path> checkpoint;        // the last checkpoint written, if any
+  std::optional<double> checkpoint_time_s;                // its time
+  std::optional<double> restarted_from_s;                 // a restarted run: the checkpoint's time
 };
 
 class RunProgress;
@@ -67,6 +71,10 @@ struct RunOptions {
   bool overwrite = false;
   RunProgress* progress = nullptr;                // shown after steps, if given
   const std::atomic<int>* stop_signal = nullptr;  // a signal number set here (SIGINT, SIGTERM) stops the run cleanly
+  // Go on from this checkpoint (a <stem>_checkpoint.nc the same case wrote), appending to the files it wrote.
+  std::optional<std::filesystem::path> restart = std::nullopt;
+  // Stop like a signal at the first step end at or after this time, with a checkpoint (to restart from).
+  std::optional<double> stop_at_s = std::nullopt;
 };
 
 RunReport run_scene(const Scene& scene, const RunOptions& options);

@@ -4,7 +4,9 @@
 
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
+#include "output/checkpoint_file.hpp"
 #include "core/initial_state.hpp"
 #include "physics/ghost_walls.hpp"
 #include "physics/momentum_equation.hpp"
@@ -333,6 +335,72 @@ void Simulation::advance_to(double end_time_s, const std::function<void(const Si
     if (on_step) on_step(*this);
   }
   time_s_ = std::max(time_s_, end_time_s);
+}
+
+namespace {
+
+// The ledger's and the counters' entries, listed once for saving and restoring.
+template <class Ledger, class Stats, class F>
+void for_each_counter(Ledger& ledger, Stats& stats, F&& f) {
+  f("ledger.initial", ledger.initial);
+  f("ledger.current", ledger.current);
+  for (auto* end : {&ledger.left, &ledger.right}) {
+    const std::string prefix = end == &ledger.left ? "ledger.left." : "ledger.right.";
+    f(prefix + "inflow_volume", end->inflow_volume);
+    f(prefix + "outflow_volume", end->outflow_volume);
+    f(prefix + "particles_in", end->particles_in);
+    f(prefix + "particles_out", end->particles_out);
+  }
+  f("stats.steps", stats.steps);
+  f("stats.particle_steps", stats.particle_steps);
+  f("stats.newton_iterations", stats.newton_iterations);
+  f("stats.summation_passes", stats.summation_passes);
+  f("stats.capped_particles", stats.capped_particles);
+  f("stats.unconverged_summations", stats.unconverged_summations);
+  f("stats.particles_removed", stats.particles_removed);
+  f("stats.min_dt_s", stats.min_dt_s);
+  f("stats.max_dt_s", stats.max_dt_s);
+}
+
+std::string module_prefix(const ModuleTable& table) { return "module." + table.table + "."; }
+
+}  // namespace
+
+void Simulation::save_state(CheckpointWriter& checkpoint) const {
+  checkpoint.put("time_s", time_s_);
+  checkpoint.put("left_incoming_invariant", left_incoming_invariant_);
+  checkpoint.put("right_incoming_invariant", right_incoming_invariant_);
+  for_each_counter(ledger_, stats_, [&](const std::string& name, const auto& value) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(value)>, double>)
+      checkpoint.put(name, value);
+    else
+      checkpoint.put_integer(name, value);
+  });
+  particles_.save(checkpoint, "particles.");
+  if (left_buffer_) left_buffer_->save(checkpoint, "left_buffer.");
+  if (right_buffer_) right_buffer_->save(checkpoint, "right_buffer.");
+  for (std::size_t k = 0; k < modules_.size(); ++k)
+    modules_[k]->save_state(checkpoint, module_prefix(scene_.modules[k]));
+}
+
+void Simulation::restore_state(const CheckpointReader& checkpoint) {
+  time_s_ = checkpoint.number("time_s");
+  left_incoming_invariant_ = checkpoint.number("left_incoming_invariant");
+  right_incoming_invariant_ = checkpoint.number("right_incoming_invariant");
+  for_each_counter(ledger_, stats_, [&](const std::string& name, auto& value) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(value)>, double>)
+      value = checkpoint.number(name);
+    else
+      value = checkpoint.integer(name);
+  });
+  particles_.restore(checkpoint, "particles.");
+  if (left_buffer_) left_buffer_->restore(checkpoint, "left_buffer.");
+  if (right_buffer_) right_buffer_->restore(checkpoint, "right_buffer.");
+  for (std::size_t k = 0; k < modules_.size(); ++k)
+    modules_[k]->restore_state(checkpoint, module_prefix(scene_.modules[k]));
+  // The step's cloud as the last step left it: a function of the particles and buffers, with the fields of now.
+  build_neighbour_cloud(particles_, walls(), cloud_);
+  refresh_ghost_fields(cloud_, particles_);
 }
 
 }  // namespace swesph

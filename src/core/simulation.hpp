@@ -85,6 +85,11 @@ class Simulation {
   const std::vector<std::unique_ptr<StepHook>>& modules() const { return modules_; }
   FlowView flow_state() const;
 
+  // The whole state now, the modules' included (output/checkpoint_file.hpp); and back, into a Simulation built from
+  // the same scene, so that the run goes on bit for bit as if it had never stopped.
+  void save_state(CheckpointWriter& checkpoint) const;
+  void restore_state(const CheckpointReader& checkpoint);
+
  private:
   WallSet walls() const;                         // walls mirrored, free outfalls extended
   double crossing_time_s(Eigen::Index i) const;  // l_i / (c_i + |u_i|): a wave's time to cross the kernel

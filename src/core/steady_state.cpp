@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "output/checkpoint_file.hpp"
+
 namespace swesph {
 
 SteadyStateMonitor::SteadyStateMonitor(const SteadySpec& spec, std::size_t grid_points)
@@ -60,6 +62,49 @@ void SteadyStateMonitor::add_sample(double time_s, const ProfileFields& grid) {
     steady_ = true;
     steady_time_s_ = time_s;
   }
+}
+
+void SteadyStateMonitor::save(CheckpointWriter& checkpoint, const std::string& prefix) const {
+  checkpoint.put(prefix + "depth_sum", depth_sum_);
+  checkpoint.put(prefix + "discharge_sum", discharge_sum_);
+  checkpoint.put(prefix + "velocity_sum", velocity_sum_);
+  checkpoint.put(prefix + "wet_samples", std::vector<double>(wet_samples_.begin(), wet_samples_.end()));
+  checkpoint.put(prefix + "last_window.water_depth_m", last_window_.water_depth_m);
+  checkpoint.put(prefix + "last_window.velocity_m_per_s", last_window_.velocity_m_per_s);
+  checkpoint.put(prefix + "last_window.discharge_m3_per_s", last_window_.discharge_m3_per_s);
+  checkpoint.put(prefix + "last_window.start_s", last_window_.start_s);
+  checkpoint.put(prefix + "last_window.end_s", last_window_.end_s);
+  checkpoint.put(prefix + "window_start_s", window_start_s_);
+  checkpoint.put_integer(prefix + "samples", samples_);
+  checkpoint.put_integer(prefix + "windows", windows_);
+  checkpoint.put_integer(prefix + "quiet_windows", quiet_windows_);
+  checkpoint.put_integer(prefix + "steady", steady_ ? 1 : 0);
+  checkpoint.put(prefix + "steady_time_s", steady_time_s_);
+  checkpoint.put(prefix + "depth_residual", depth_residual_);
+  checkpoint.put(prefix + "discharge_residual", discharge_residual_);
+}
+
+void SteadyStateMonitor::restore(const CheckpointReader& checkpoint, const std::string& prefix) {
+  depth_sum_ = checkpoint.array(prefix + "depth_sum");
+  discharge_sum_ = checkpoint.array(prefix + "discharge_sum");
+  velocity_sum_ = checkpoint.array(prefix + "velocity_sum");
+  const std::vector<double>& wet = checkpoint.array(prefix + "wet_samples");
+  wet_samples_.assign(wet.begin(), wet.end());
+  last_window_.water_depth_m = checkpoint.array(prefix + "last_window.water_depth_m");
+  last_window_.velocity_m_per_s = checkpoint.array(prefix + "last_window.velocity_m_per_s");
+  last_window_.discharge_m3_per_s = checkpoint.array(prefix + "last_window.discharge_m3_per_s");
+  last_window_.start_s = checkpoint.number(prefix + "last_window.start_s");
+  last_window_.end_s = checkpoint.number(prefix + "last_window.end_s");
+  window_start_s_ = checkpoint.number(prefix + "window_start_s");
+  samples_ = static_cast<int>(checkpoint.integer(prefix + "samples"));
+  windows_ = static_cast<int>(checkpoint.integer(prefix + "windows"));
+  quiet_windows_ = static_cast<int>(checkpoint.integer(prefix + "quiet_windows"));
+  steady_ = checkpoint.integer(prefix + "steady") != 0;
+  steady_time_s_ = checkpoint.number(prefix + "steady_time_s");
+  depth_residual_ = checkpoint.number(prefix + "depth_residual");
+  discharge_residual_ = checkpoint.number(prefix + "discharge_residual");
+  if (depth_sum_.size() != wet_samples_.size())
+    throw CheckpointError("checkpoint '" + checkpoint.path().string() + "': the steady-state sums do not match");
 }
 
 }  // namespace swesph

@@ -9,12 +9,16 @@
 // grid dilutes a jump that is still creeping, and one quiet window can come by chance.
 #pragma once
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "output/profile_interpolation.hpp"
 #include "scene/scene.hpp"
 
 namespace swesph {
+
+class CheckpointWriter;
+class CheckpointReader;
 
 class SteadyStateMonitor {
  public:
@@ -38,6 +42,10 @@ class SteadyStateMonitor {
   // Residuals of the last completed window (infinite before two windows are complete).
   double depth_residual() const { return depth_residual_; }
   double discharge_residual() const { return discharge_residual_; }
+
+  // The window under way and the ones before, under prefix (output/checkpoint_file.hpp), and back.
+  void save(CheckpointWriter& checkpoint, const std::string& prefix) const;
+  void restore(const CheckpointReader& checkpoint, const std::string& prefix);
 
  private:
   SteadySpec spec_;

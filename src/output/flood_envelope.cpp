@@ -16,6 +16,8 @@
 #include <string>
 #include <system_error>
 
+#include "output/checkpoint_file.hpp"
+
 namespace swesph {
 
 namespace {
@@ -277,6 +279,35 @@ FloodEnvelope::FloodEnvelope(std::size_t points, double arrival_depth_m)
     throw std::invalid_argument(
         fmt::format("FloodEnvelope: the arrival depth must be positive and finite, not {} m", arrival_depth_m));
   }
+}
+
+void FloodEnvelope::save(CheckpointWriter& checkpoint, const std::string& prefix) const {
+  checkpoint.put_integer(prefix + "samples", static_cast<long long>(samples_));
+  checkpoint.put(prefix + "first_sample_time_s", first_sample_time_s_);
+  checkpoint.put(prefix + "last_sample_time_s", last_sample_time_s_);
+  checkpoint.put(prefix + "max_water_depth_m", max_water_depth_m_);
+  checkpoint.put(prefix + "time_of_max_water_depth_s", time_of_max_water_depth_s_);
+  checkpoint.put(prefix + "max_speed_m_per_s", max_speed_m_per_s_);
+  checkpoint.put(prefix + "max_water_surface_elevation_m", max_water_surface_elevation_m_);
+  checkpoint.put(prefix + "arrival_time_s", arrival_time_s_);
+}
+
+void FloodEnvelope::restore(const CheckpointReader& checkpoint, const std::string& prefix) {
+  const auto load = [&](const char* name, std::vector<double>& values) {
+    const std::vector<double>& saved = checkpoint.array(prefix + name);
+    if (saved.size() != values.size())
+      throw CheckpointError(fmt::format("checkpoint '{}': {}{} has {} points, the run {}", checkpoint.path().string(),
+                                        prefix, name, saved.size(), values.size()));
+    values = saved;
+  };
+  samples_ = static_cast<std::size_t>(checkpoint.integer(prefix + "samples"));
+  first_sample_time_s_ = checkpoint.number(prefix + "first_sample_time_s");
+  last_sample_time_s_ = checkpoint.number(prefix + "last_sample_time_s");
+  load("max_water_depth_m", max_water_depth_m_);
+  load("time_of_max_water_depth_s", time_of_max_water_depth_s_);
+  load("max_speed_m_per_s", max_speed_m_per_s_);
+  load("max_water_surface_elevation_m", max_water_surface_elevation_m_);
+  load("arrival_time_s", arrival_time_s_);
 }
 
 void FloodEnvelope::add(double time_s, const ProfileFields& fields) {

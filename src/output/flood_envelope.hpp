@@ -16,6 +16,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "output/georeference.hpp"
@@ -24,6 +25,9 @@
 #include "output/station_writer.hpp"
 
 namespace swesph {
+
+class CheckpointWriter;
+class CheckpointReader;
 
 class FloodEnvelope {
  public:
@@ -52,6 +56,10 @@ class FloodEnvelope {
   const std::vector<double>& max_water_surface_elevation_m() const { return max_water_surface_elevation_m_; }
   // The first sample time at which depth >= arrival_depth_m; NaN where it never did.
   const std::vector<double>& arrival_time_s() const { return arrival_time_s_; }
+
+  // Everything taken so far, under prefix (checkpoint_file.hpp), and back.
+  void save(CheckpointWriter& checkpoint, const std::string& prefix) const;
+  void restore(const CheckpointReader& checkpoint, const std::string& prefix);
 
  private:
   double arrival_depth_m_;

@@ -76,6 +76,53 @@ ParticleTrajectoryWriter::ParticleTrajectoryWriter(const std::filesystem::path& 
   file_.sync();  // a run killed before its first record still leaves a readable header
 }
 
+ParticleTrajectoryWriter::ParticleTrajectoryWriter(const std::filesystem::path& path, const WriterSettings& settings,
+                                                   bool placed_on_map, const Resume& resume)
+    : file_(NetcdfFile::open(path, NetcdfFile::OpenMode::ReadWrite)),
+      sync_every_(settings.sync_every),
+      placed_on_map_(placed_on_map) {
+  trajectory_variable_ = file_.variable("trajectory");
+  trajectory_index_variable_ = file_.variable("trajectory_index");
+  time_variable_ = file_.variable("time");
+  chainage_variable_ = file_.variable("chainage");
+  velocity_variable_ = file_.variable("velocity");
+  depth_variable_ = file_.variable("water_depth");
+  volume_variable_ = file_.variable("volume");
+  bed_variable_ = file_.variable("bed_elevation");
+  x_variable_ = file_.variable("x");
+  y_variable_ = file_.variable("y");
+  if (placed_on_map_) {
+    lon_variable_ = file_.variable("lon");
+    lat_variable_ = file_.variable("lat");
+  }
+  // The observations and trajectories the checkpoint counts must be there, the last observation at its time.
+  const auto length = [&](const char* dimension) {
+    int id = -1;
+    std::size_t n = 0;
+    if (nc_inq_dimid(file_.ncid(), dimension, &id) != NC_NOERR || nc_inq_dimlen(file_.ncid(), id, &n) != NC_NOERR)
+      throw OutputError(fmt::format("particle file '{}' has no dimension {}", path.string(), dimension));
+    return n;
+  };
+  double last_time = 0.0;
+  const std::size_t last = resume.observations > 0 ? resume.observations - 1 : 0;
+  if (length("obs") < resume.observations || length("trajectory") < resume.trajectories ||
+      (resume.observations > 0 &&
+       (nc_get_var1_double(file_.ncid(), time_variable_.value, &last, &last_time) != NC_NOERR ||
+        last_time != resume.snapshots.last_time_s)))
+    throw OutputError(fmt::format("particle file '{}' does not hold the {} observations of {} particles the "
+                                  "checkpoint follows; it is not the file the checkpoint's run wrote",
+                                  path.string(), resume.observations, resume.trajectories));
+  std::vector<long long> ids(resume.trajectories);
+  const std::array<std::size_t, 1> start{0}, count{ids.size()};
+  if (!ids.empty() &&
+      nc_get_vara_longlong(file_.ncid(), trajectory_variable_.value, start.data(), count.data(), ids.data()) != NC_NOERR)
+    throw OutputError(fmt::format("particle file '{}': cannot read its trajectory ids", path.string()));
+  for (std::size_t k = 0; k < ids.size(); ++k) trajectory_index_of_id_.emplace(ids[k], static_cast<int>(k));
+  records_written_ = resume.snapshots.records;
+  observations_written_ = resume.observations;
+  last_time_s_ = resume.snapshots.last_time_s;
+}
+
 void ParticleTrajectoryWriter::define_variables(const OutputMetadata& metadata, const WriterSettings& settings) {
   // Two unlimited dimensions (netCDF-4 only): observations and trajectories both grow as the run goes on.
   const DimensionId obs = file_.define_dimension("obs", NetcdfFile::unlimited);

@@ -21,6 +21,7 @@
 #include "output/georeference.hpp"
 #include "output/netcdf_file.hpp"
 #include "output/output_metadata.hpp"
+#include "output/resume_point.hpp"
 
 namespace swesph {
 
@@ -48,6 +49,15 @@ class ParticleTrajectoryWriter {
   ParticleTrajectoryWriter(const std::filesystem::path& path, const OutputMetadata& metadata,
                            const WriterSettings& settings, bool overwrite,
                            const CoordinateReferenceSystem* crs = nullptr);
+  // Where a checkpoint left the file: its snapshots, observations and trajectories so far.
+  struct Resume {
+    ResumePoint snapshots;  // last_time_s: the time of the last snapshot
+    std::size_t observations = 0, trajectories = 0;
+  };
+  // Goes on writing the file a run wrote before its checkpoint (resume_point.hpp): the trajectory ids are read
+  // back, and the next snapshot goes after the checkpoint's observations.
+  ParticleTrajectoryWriter(const std::filesystem::path& path, const WriterSettings& settings, bool placed_on_map,
+                           const Resume& resume);
 
   // Appends one snapshot at time_s (seconds since the scene start; finite, strictly increasing). An id seen for
   // the first time opens a new trajectory. Every value must be finite (a non-finite particle value means the run
@@ -59,6 +69,8 @@ class ParticleTrajectoryWriter {
   std::size_t records_written() const { return records_written_; }
   std::size_t trajectories() const { return trajectory_index_of_id_.size(); }
   std::size_t observations_written() const { return observations_written_; }
+  double last_time_s() const { return last_time_s_; }
+  void sync() { file_.sync(); }  // everything written so far on disk (before a checkpoint)
 
   // Flushes and closes the file, reporting a failed close (the destructor closes too, but silently).
   void close() { file_.close(); }

@@ -110,6 +110,36 @@ ProfileWriter::ProfileWriter(const std::filesystem::path& path, ProfileLayout la
   file_.sync();  // a run killed before its first record still leaves a readable header
 }
 
+ProfileWriter::ProfileWriter(const std::filesystem::path& path, ProfileLayout layout, const OutputMetadata& metadata,
+                             const WriterSettings& settings, const ResumePoint& resume)
+    : file_(NetcdfFile::open(path, NetcdfFile::OpenMode::ReadWrite)),
+      layout_(std::move(layout)),
+      metadata_(metadata),
+      settings_(settings),
+      chainage_count_(layout_.chainage_m.size()) {
+  check_resume_point(file_, resume);
+  const DimensionId chainage{[&] {
+    int id = -1;
+    nc_inq_dimid(file_.ncid(), "chainage", &id);
+    return id;
+  }()};
+  if (chainage.value < 0 || file_.dimension_length(chainage) != chainage_count_)
+    throw OutputError(fmt::format("profile file '{}' does not have the case's {} chainage points", path.string(),
+                                  chainage_count_));
+  time_variable_ = file_.variable("time");
+  bed_variable_ = file_.variable("mesh1d_node_z");
+  for (const ProfileField field : layout_.fields) {
+    const FieldDescription entry = describe_field(field, metadata_.per_unit_width);
+    field_variables_.push_back(file_.variable(entry.values == nullptr ? "wet" : entry.name));
+  }
+  for (const ExtraField& extra : layout_.extra_fields) extra_variables_.push_back(file_.variable(extra.name));
+  for (const char* name : {"water_volume", "cumulative_inflow_volume", "cumulative_outflow_volume"})
+    volume_variables_.push_back(file_.variable(name));
+  for (const ExtraScalar& scalar : layout_.extra_scalars) scalar_variables_.push_back(file_.variable(scalar.name));
+  records_written_ = resume.records;
+  last_time_s_ = resume.last_time_s;
+}
+
 void ProfileWriter::define_mesh_and_place() {
   time_dimension_ = file_.define_dimension("time", NetcdfFile::unlimited);
   chainage_dimension_ = file_.define_dimension("chainage", chainage_count_);

@@ -22,6 +22,7 @@
 #include "output/netcdf_file.hpp"
 #include "output/output_metadata.hpp"
 #include "output/profile_interpolation.hpp"
+#include "output/resume_point.hpp"
 #include "scene/scene.hpp"
 
 namespace swesph {
@@ -65,6 +66,10 @@ class ProfileWriter {
   // touching the file; a layout that does not fit together throws OutputError before the file is created.
   ProfileWriter(const std::filesystem::path& path, ProfileLayout layout, const OutputMetadata& metadata,
                 const WriterSettings& settings, bool overwrite);
+  // Goes on writing the file a run wrote before its checkpoint (resume_point.hpp): the same layout, records from
+  // resume.records on. Throws OutputError if the file lacks a variable of the layout or the records.
+  ProfileWriter(const std::filesystem::path& path, ProfileLayout layout, const OutputMetadata& metadata,
+                const WriterSettings& settings, const ResumePoint& resume);
 
   // Appends one record. time_s: seconds since the scene start, strictly increasing. Every chosen field must have
   // one value per chainage point (unchosen ones may be empty); fields.bed_elevation_m, if given, must equal the
@@ -80,7 +85,9 @@ class ProfileWriter {
                           std::span<const double> discharge_m3_per_s, double start_s, double end_s);
 
   std::size_t records_written() const { return records_written_; }
+  double last_time_s() const { return last_time_s_; }
   const ProfileLayout& layout() const { return layout_; }
+  void sync() { file_.sync(); }  // everything written so far on disk (before a checkpoint)
 
   // Flushes and closes the file and reports a failed close (the destructor closes too, but silently).
   void close();

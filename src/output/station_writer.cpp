@@ -264,6 +264,26 @@ StationWriter::StationWriter(const std::filesystem::path& path, std::span<const 
   }
 }
 
+StationWriter::StationWriter(const std::filesystem::path& path, std::span<const Station> stations,
+                             const OutputMetadata& metadata, const WriterSettings& settings,
+                             std::span<const ExtraStationField> extra_fields, const ResumePoint& resume)
+    : file_(NetcdfFile::open(path, NetcdfFile::OpenMode::ReadWrite)),
+      settings_(settings),
+      station_count_(stations.size()),
+      time_chunk_length_(time_chunk_length_for(stations.size())) {
+  check_resume_point(file_, resume);
+  time_variable_ = file_.variable("time");
+  for (const ProfileField station_field : station_fields)
+    field_variables_.push_back(file_.variable(describe_field(station_field, metadata.per_unit_width).name));
+  wet_variable_ = file_.variable("wet");
+  for (const ExtraStationField& field : extra_fields) {
+    extra_variables_.push_back(file_.variable(field.name));
+    extra_names_.push_back(field.name);
+  }
+  records_written_ = resume.records;
+  last_time_s_ = resume.last_time_s;
+}
+
 void StationWriter::define_header(std::span<const Station> stations, const PlacedPoints* placement,
                                   const DefineCrsVariable& define_crs, const OutputMetadata& metadata,
                                   std::span<const ExtraStationField> extra_fields) {

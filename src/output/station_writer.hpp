@@ -25,6 +25,7 @@
 #include "output/georeference.hpp"
 #include "output/netcdf_file.hpp"
 #include "output/output_metadata.hpp"
+#include "output/resume_point.hpp"
 #include "output/profile_interpolation.hpp"
 
 namespace swesph {
@@ -60,6 +61,10 @@ class StationWriter {
   StationWriter(const std::filesystem::path& path, std::span<const Station> stations, const PlacedPoints* placement,
                 const DefineCrsVariable& define_crs, const OutputMetadata& metadata, const WriterSettings& settings,
                 bool overwrite, std::span<const ExtraStationField> extra_fields = {});
+  // Goes on writing the file a run wrote before its checkpoint (resume_point.hpp), records from resume.records on.
+  StationWriter(const std::filesystem::path& path, std::span<const Station> stations, const OutputMetadata& metadata,
+                const WriterSettings& settings, std::span<const ExtraStationField> extra_fields,
+                const ResumePoint& resume);
 
   // Appends one record. time_s: seconds since the scene start, finite and strictly increasing. at_stations: one
   // entry per station, in station order (bed_elevation_m is not used). extra_values: one vector per extra field,
@@ -69,7 +74,9 @@ class StationWriter {
                     std::span<const std::vector<double>> extra_values = {});
 
   std::size_t records_written() const { return records_written_; }
+  double last_time_s() const { return last_time_s_; }
   std::size_t station_count() const { return station_count_; }
+  void sync() { file_.sync(); }  // everything written so far on disk (before a checkpoint)
 
   // Closes the file (flushing any records not yet synced) and reports a failed close; the destructor closes too,
   // silently.

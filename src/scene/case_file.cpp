@@ -908,6 +908,7 @@ class CaseReader {
     output.deflate_level = integer("output.deflate_level");
     output.significant_digits = integer("output.significant_digits");
     output.particle_interval_s = optional_real("output.particle_interval");
+    output.checkpoint_interval_s = optional_real("output.checkpoint_interval");
   }
 
   // "YYYY-MM-DD", or with " hh:mm:ss" or "Thh:mm:ss", naming a day that exists (no 29 February 2023: xarray would
@@ -1022,6 +1023,8 @@ class CaseReader {
     };
     check_interval("output.interval", scene.output.interval_s);
     if (scene.output.particle_interval_s) check_interval("output.particle_interval", *scene.output.particle_interval_s);
+    if (scene.output.checkpoint_interval_s)
+      check_interval("output.checkpoint_interval", *scene.output.checkpoint_interval_s);
     if (scene.stations) check_interval("stations.interval", scene.stations->interval_s);
     if (scene.envelope) check_interval("envelope.interval", scene.envelope->interval_s);
     if (scene.output.grid_spacing_m > length) {

@@ -232,6 +232,10 @@ std::vector<ParameterSpec> build_parameters() {
       {.path = "output.particle_interval", .kind = K::Real, .unit = "s", .range = greater_than(0),
        .description = "write the raw particles (CF trajectories, <output>_particles.nc) every this many seconds",
        .when_absent = "no particle file"},
+      {.path = "output.checkpoint_interval", .kind = K::Real, .unit = "s", .range = greater_than(0),
+       .description = "write a checkpoint (<output>_checkpoint.nc, replaced each time) every this many seconds of "
+                      "simulated time, to go on from with swesph run --restart",
+       .when_absent = "a checkpoint only when the run is stopped (a signal, --stop-at)"},
       // [stations]
       {.path = "stations.names", .kind = K::TextList, .unit = "", .required = true,
        .rule = "unique; one per chainage", .description = "gauge names"},

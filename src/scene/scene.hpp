@@ -141,6 +141,7 @@ struct OutputSpec {
   int deflate_level = 2;
   int significant_digits = 0;                 // 0: floats exact
   std::optional<double> particle_interval_s;  // absent: no particle file
+  std::optional<double> checkpoint_interval_s;  // absent: checkpoints only when a run is stopped
 };
 
 struct StationSpec {  // a gauge

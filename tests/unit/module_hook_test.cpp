@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "output/checkpoint_file.hpp"
 #include "core/simulation.hpp"
 #include "scene/case_file.hpp"
 
@@ -32,6 +33,12 @@ class TagModule final : public StepHook {
     entered_count += static_cast<long long>(particles.size() - first);
   }
   void after_step(ModuleColumns, const FlowView&, double) override { ++steps; }
+  void save_state(CheckpointWriter& checkpoint, const std::string& prefix) const override {
+    checkpoint.put_integer(prefix + "steps", steps);
+  }
+  void restore_state(const CheckpointReader& checkpoint, const std::string& prefix) override {
+    steps = checkpoint.integer(prefix + "steps");
+  }
   long long left_out = 0, right_out = 0, entered_count = 0, steps = 0;
 
  private:

@@ -49,6 +49,9 @@ class TransportModule final : public StepHook {
                                const FlowView& flow) const override;
   std::vector<ModuleScalar> scalars() const override;
   std::string summary() const override;
+  // transport_checkpoint.cpp: the ledgers, the bed stores, which spills are done, the counters.
+  void save_state(CheckpointWriter& checkpoint, const std::string& prefix) const override;
+  void restore_state(const CheckpointReader& checkpoint, const std::string& prefix) override;
 
   const TransportSettings& settings() const { return settings_; }
   const MassLedger& ledger(std::size_t constituent) const { return ledgers_[constituent]; }
