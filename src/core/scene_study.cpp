@@ -17,6 +17,7 @@
 #include "core/value_list.hpp"
 #include "reference/scene_reference.hpp"
 #include "scene/case_file.hpp"
+#include "scene/trim_blanks.hpp"
 
 extern char** environ;
 
@@ -95,7 +96,7 @@ int run_program(const std::vector<std::string>& arguments, bool quiet) {
 }  // namespace
 
 std::vector<std::size_t> parse_particle_counts(const std::string& list) {
-  if (trimmed_value(list).empty())
+  if (trim_blanks(list).empty())
     throw StudyInputError("--particles: the list is empty; give particle counts such as --particles 500,1000,2000");
   std::vector<std::size_t> counts;
   for (const std::string& entry : split_top_level(list)) {
@@ -118,7 +119,7 @@ StudyVariation parse_variation(const std::string& text) {
   if (equals == std::string::npos)
     throw StudyInputError(
         fmt::format("--vary {}: expected key=v1,v2,..., e.g. --vary numerics.cfl=0.3,0.45,0.6", text));
-  StudyVariation variation{trimmed_value(std::string_view(text).substr(0, equals)), {}};
+  StudyVariation variation{std::string(trim_blanks(std::string_view(text).substr(0, equals))), {}};
   if (variation.key.empty())
     throw StudyInputError(fmt::format("--vary {}: no key before '='; e.g. --vary numerics.cfl=0.3,0.6", text));
   if (variation.key == "particles.count")

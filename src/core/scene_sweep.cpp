@@ -16,6 +16,7 @@
 #include "core/value_list.hpp"
 #include "output/output_metadata.hpp"
 #include "scene/case_file.hpp"
+#include "scene/trim_blanks.hpp"
 
 extern char** environ;
 
@@ -27,7 +28,7 @@ using Clock = std::chrono::steady_clock;
 
 // The key of a --set override ("a.b = 1" -> "a.b").
 std::string override_key(const std::string& text) {
-  return trimmed_value(std::string_view(text).substr(0, text.find('=')));
+  return std::string(trim_blanks(std::string_view(text).substr(0, text.find('='))));
 }
 
 // Environment for the children: ours, with OMP_NUM_THREADS added when unset.
@@ -69,7 +70,7 @@ SweepGrid parse_sweep_grid(const std::string& text) {
   if (equals == std::string::npos)
     throw SweepInputError(
         fmt::format("--set-grid {}: expected key=v1,v2,..., e.g. --set-grid friction.manning_n=0.02,0.03", text));
-  SweepGrid grid{trimmed_value(std::string_view(text).substr(0, equals)), {}};
+  SweepGrid grid{std::string(trim_blanks(std::string_view(text).substr(0, equals))), {}};
   if (grid.key.empty())
     throw SweepInputError(
         fmt::format("--set-grid {}: no key before '='; e.g. --set-grid friction.manning_n=0.02,0.03", text));

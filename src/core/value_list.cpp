@@ -1,13 +1,8 @@
 #include "core/value_list.hpp"
 
-namespace swesph {
+#include "scene/trim_blanks.hpp"
 
-std::string trimmed_value(std::string_view text) {
-  const auto first = text.find_first_not_of(" \t");
-  if (first == std::string_view::npos) return {};
-  const auto last = text.find_last_not_of(" \t");
-  return std::string(text.substr(first, last - first + 1));
-}
+namespace swesph {
 
 std::vector<std::string> split_top_level(std::string_view text) {
   std::vector<std::string> parts;
@@ -25,11 +20,11 @@ std::vector<std::string> split_top_level(std::string_view text) {
     } else if ((c == ']' || c == '}') && depth > 0) {
       --depth;
     } else if (c == ',' && depth == 0) {
-      parts.push_back(trimmed_value(text.substr(start, i - start)));
+      parts.emplace_back(trim_blanks(text.substr(start, i - start)));
       start = i + 1;
     }
   }
-  parts.push_back(trimmed_value(text.substr(start)));
+  parts.emplace_back(trim_blanks(text.substr(start)));
   return parts;
 }
 

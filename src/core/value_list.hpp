@@ -8,9 +8,6 @@
 
 namespace swesph {
 
-// The text without leading and trailing blanks and tabs.
-std::string trimmed_value(std::string_view text);
-
 // "0.3, [1.0, 2.0], 'a,b'" -> {"0.3", "[1.0, 2.0]", "'a,b'"}: split at commas outside brackets, braces and quotes,
 // each part trimmed. An empty text gives one empty part.
 std::vector<std::string> split_top_level(std::string_view text);

@@ -25,6 +25,7 @@
 #include "scene/parameter_table.hpp"
 #include "scene/section_table.hpp"
 #include "scene/time_series.hpp"
+#include "scene/trim_blanks.hpp"
 
 namespace swesph {
 namespace {
@@ -161,13 +162,6 @@ std::string describe_value(const toml::node& node) {
   if (const auto* time = node.as_time()) stream << *time;
   if (const auto* date_time = node.as_date_time()) stream << *date_time;
   return stream.str();
-}
-
-std::string trim(std::string_view text) {
-  const auto first = text.find_first_not_of(" \t");
-  if (first == std::string_view::npos) return {};
-  const auto last = text.find_last_not_of(" \t");
-  return std::string(text.substr(first, last - first + 1));
 }
 
 // A bare word: what is left of --set bed.shape="step" after the shell has eaten the quotes.
@@ -439,8 +433,8 @@ class CaseReader {
     const std::string where = at_override(override_);
     const auto equals = text.find('=');
     if (equals == std::string::npos) fail(where, "expected key.path=value, e.g. --set particles.count=2000");
-    const std::string path = trim(std::string_view(text).substr(0, equals));
-    const std::string value = trim(std::string_view(text).substr(equals + 1));
+    const std::string path(trim_blanks(std::string_view(text).substr(0, equals)));
+    const std::string value(trim_blanks(std::string_view(text).substr(equals + 1)));
     if (find_module(path.substr(0, path.find('.'))) != nullptr) return add_module_override(override_, path, value);
     const ParameterSpec* spec = find_parameter(path);
     if (spec == nullptr) fail(where, unknown_key_message(path, " in --set"));
@@ -1127,7 +1121,8 @@ std::string syntax_error_help(std::string_view text, std::string_view descriptio
   std::string help;
   if (description.find("could not determine value type") != std::string_view::npos && at.column >= 1 &&
       at.column <= line.size()) {
-    std::string value = trim(line.substr(at.column - 1).substr(0, line.substr(at.column - 1).find('#')));
+    const std::string_view value =
+        trim_blanks(line.substr(at.column - 1).substr(0, line.substr(at.column - 1).find('#')));
     if (is_bare_word(value) && !std::isdigit(static_cast<unsigned char>(value.front())))
       help += fmt::format("; a string value needs quotes: \"{}\"", value);
   }

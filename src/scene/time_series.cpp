@@ -16,6 +16,8 @@
 #include <system_error>
 
 #include "scene/case_file.hpp"
+#include "scene/csv_line.hpp"
+#include "scene/trim_blanks.hpp"
 
 namespace swesph {
 
@@ -58,26 +60,6 @@ bool TimeSeries::is_constant() const { return constant_; }
 namespace {
 
 constexpr std::string_view kTimeColumn = "time";
-
-std::string_view trim(std::string_view text) {
-  const auto first = text.find_first_not_of(" \t");
-  if (first == std::string_view::npos) return {};
-  const auto last = text.find_last_not_of(" \t");
-  return text.substr(first, last - first + 1);
-}
-
-std::vector<std::string_view> split_fields(std::string_view line) {
-  std::vector<std::string_view> fields;
-  std::size_t start = 0;
-  while (true) {
-    const auto comma = line.find(',', start);
-    fields.push_back(
-        trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
-    if (comma == std::string_view::npos) break;
-    start = comma + 1;
-  }
-  return fields;
-}
 
 // " m" after a number, nothing for dimensionless values.
 std::string unit_suffix(std::string_view unit) {
@@ -165,10 +147,10 @@ TimeSeries load_time_series(const std::filesystem::path& file, std::string_view 
     std::string_view line = rest.substr(0, newline);
     rest.remove_prefix(newline == std::string_view::npos ? rest.size() : newline + 1);
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    const std::string_view content = trim(line);
+    const std::string_view content = trim_blanks(line);
     if (content.empty() || content.front() == '#') continue;
 
-    const std::vector<std::string_view> fields = split_fields(line);
+    const std::vector<std::string_view> fields = split_csv_line(line);
     if (!have_header) {
       have_header = true;
       field_count = fields.size();
