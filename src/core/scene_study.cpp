@@ -31,18 +31,6 @@ double median(std::vector<double> values) {
   return values.size() % 2 == 1 ? values[middle] : 0.5 * (values[middle - 1] + values[middle]);
 }
 
-// A CSV field, quoted (RFC 4180) when it holds a comma, a quote or a line break: varied values may be TOML strings.
-std::string csv_field(const std::string& text) {
-  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
-  std::string quoted = "\"";
-  for (const char c : text) {
-    if (c == '"') quoted.push_back('"');
-    quoted.push_back(c);
-  }
-  quoted.push_back('"');
-  return quoted;
-}
-
 std::string csv_number(const std::optional<double>& value) { return value ? fmt::format("{:.17g}", *value) : ""; }
 
 std::string markdown_order(const std::optional<double>& value) { return value ? fmt::format("{:.2f}", *value) : "-"; }

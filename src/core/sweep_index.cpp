@@ -10,25 +10,13 @@
 #include <limits>
 #include <optional>
 
+#include "core/value_list.hpp"
 #include "output/netcdf_file.hpp"
 #include "output/output_metadata.hpp"
 
 namespace swesph {
 
 namespace {
-
-// A CSV field, quoted (RFC 4180) when it holds a comma, a quote or a line break: swept values may be TOML strings or
-// arrays.
-std::string csv_field(const std::string& text) {
-  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
-  std::string quoted = "\"";
-  for (const char c : text) {
-    if (c == '"') quoted.push_back('"');
-    quoted.push_back(c);
-  }
-  quoted.push_back('"');
-  return quoted;
-}
 
 // The value as a number when the whole TOML text is one (0.02, 5, 1e-3, +2); otherwise absent and stored as text.
 std::optional<double> as_number(const std::string& text) {
