@@ -47,25 +47,10 @@ swesph::Scene load(const std::string& case_path, const std::vector<std::string>&
   return swesph::load_case(case_path, overrides);
 }
 
-// The command as typed, for the study's CSV header: arguments holding shell-special characters single-quoted.
+// The command as typed, for the study's CSV header: each argument one shell word, as in the sweep's command lines.
 std::string command_line(int argc, char** argv) {
   std::string text = "swesph";
-  for (int i = 1; i < argc; ++i) {
-    const std::string argument = argv[i];
-    text.push_back(' ');
-    if (argument.find_first_of(" \t'\"[]{}$*?;&|<>()") == std::string::npos) {
-      text.append(argument);
-      continue;
-    }
-    text.push_back('\'');
-    for (const char c : argument) {
-      if (c == '\'')
-        text.append("'\\''");
-      else
-        text.push_back(c);
-    }
-    text.push_back('\'');
-  }
+  for (int i = 1; i < argc; ++i) text.append(" ").append(swesph::shell_word(argv[i]));
   return text;
 }
 
