@@ -27,12 +27,17 @@ void SphDispersion::build(const NeighbourCloud& cloud, std::span<const double> c
   // the pairs symmetric, so conservation is untouched.
   const std::vector<IndexRange> all = interaction_ranges(cloud.position_m, cloud.smoothing_length_m, 0, cloud.size());
   std::vector<double> second_moment(cloud.size(), 1.0);
+  pair_factor_.clear();
+  std::size_t first_real_pair = 0;  // the rate pass reads the real entries' factors from here on, in stored order
   for (std::size_t i = 0; i < cloud.size(); ++i) {
+    if (i == cloud.first_real) first_real_pair = pair_factor_.size();
     double sum = 0.0;
     for (std::size_t j = all[i].begin; j < all[i].end; ++j) {
       if (j == i) continue;
       const double r = cloud.position_m[i] - cloud.position_m[j];
-      sum += cloud.volume[j] / cloud.wetted_area[j] * pair_factor(cloud, kernel, i, j) * r * r;
+      const double factor = pair_factor(cloud, kernel, i, j);
+      pair_factor_.push_back(factor);
+      sum += cloud.volume[j] / cloud.wetted_area[j] * factor * r * r;
     }
     // Entries at the cloud's outer edges see a truncated sum: they keep the continuous value.
     const bool whole = i >= cloud.first_real && i < cloud.first_real + cloud.real_count;
@@ -42,13 +47,14 @@ void SphDispersion::build(const NeighbourCloud& cloud, std::span<const double> c
   neighbour_.clear();
   rate_.clear();
   largest_rate_sum_ = 0.0;
+  std::size_t pair = first_real_pair;
   for (std::size_t k = 0; k < cloud.real_count; ++k) {
     const std::size_t i = cloud.first_real + k;
     const double ai = cloud.wetted_area[i];
     double sum = 0.0;
     for (std::size_t j = all[i].begin; j < all[i].end; ++j) {
       if (j == i) continue;
-      const double f = pair_factor(cloud, kernel, i, j) * 2.0 / (second_moment[i] + second_moment[j]);
+      const double f = pair_factor_[pair++] * 2.0 / (second_moment[i] + second_moment[j]);
       if (!(f > 0.0)) continue;
       const double aj = cloud.wetted_area[j];
       const double a = (cloud.volume[j] / aj) * (ai * coefficient[i] + aj * coefficient[j]) * f / ai;

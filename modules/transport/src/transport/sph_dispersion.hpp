@@ -40,6 +40,9 @@ class SphDispersion {
   std::vector<std::size_t> offsets_;  // pairs of real particle k: [offsets_[k], offsets_[k+1])
   std::vector<std::size_t> neighbour_;
   std::vector<double> rate_;
+  // build's F_ij of every pair, entry by entry in cloud order: computed once (two kernel gradients each) in the
+  // normalisation pass, read again by the rate pass. A member so that its memory is reused from build to build.
+  std::vector<double> pair_factor_;
   mutable std::vector<double> change_;
   double largest_rate_sum_ = 0.0;
 };
