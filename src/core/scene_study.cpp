@@ -17,6 +17,7 @@
 #include "core/value_list.hpp"
 #include "reference/scene_reference.hpp"
 #include "scene/case_file.hpp"
+#include "scene/trim_blanks.hpp"
 
 extern char** environ;
 
@@ -28,18 +29,6 @@ double median(std::vector<double> values) {
   std::sort(values.begin(), values.end());
   const std::size_t middle = values.size() / 2;
   return values.size() % 2 == 1 ? values[middle] : 0.5 * (values[middle - 1] + values[middle]);
-}
-
-// A CSV field, quoted (RFC 4180) when it holds a comma, a quote or a line break: varied values may be TOML strings.
-std::string csv_field(const std::string& text) {
-  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
-  std::string quoted = "\"";
-  for (const char c : text) {
-    if (c == '"') quoted.push_back('"');
-    quoted.push_back(c);
-  }
-  quoted.push_back('"');
-  return quoted;
 }
 
 std::string csv_number(const std::optional<double>& value) { return value ? fmt::format("{:.17g}", *value) : ""; }
@@ -95,7 +84,7 @@ int run_program(const std::vector<std::string>& arguments, bool quiet) {
 }  // namespace
 
 std::vector<std::size_t> parse_particle_counts(const std::string& list) {
-  if (trimmed_value(list).empty())
+  if (trim_blanks(list).empty())
     throw StudyInputError("--particles: the list is empty; give particle counts such as --particles 500,1000,2000");
   std::vector<std::size_t> counts;
   for (const std::string& entry : split_top_level(list)) {
@@ -118,7 +107,7 @@ StudyVariation parse_variation(const std::string& text) {
   if (equals == std::string::npos)
     throw StudyInputError(
         fmt::format("--vary {}: expected key=v1,v2,..., e.g. --vary numerics.cfl=0.3,0.45,0.6", text));
-  StudyVariation variation{trimmed_value(std::string_view(text).substr(0, equals)), {}};
+  StudyVariation variation{std::string(trim_blanks(std::string_view(text).substr(0, equals))), {}};
   if (variation.key.empty())
     throw StudyInputError(fmt::format("--vary {}: no key before '='; e.g. --vary numerics.cfl=0.3,0.6", text));
   if (variation.key == "particles.count")
