@@ -19,8 +19,8 @@ constexpr std::array<Eigen::ArrayXd ParticleSet::*, 10> kCoreColumns{
     &ParticleSet::smoothing_constant,   &ParticleSet::grad_h_omega,     &ParticleSet::bed_elevation_m,
     &ParticleSet::acceleration_m_per_s2};
 constexpr std::array<const char*, 10> kCoreColumnNames{
-    "position_m",         "velocity_m_per_s", "volume",          "wetted_area", "depth_m", "smoothing_length_m",
-    "smoothing_constant", "grad_h_omega",     "bed_elevation_m", "acceleration_m_per_s2"};
+    "position_m",         "velocity_m_per_s",   "volume",       "wetted_area",     "depth_m",
+    "smoothing_length_m", "smoothing_constant", "grad_h_omega", "bed_elevation_m", "acceleration_m_per_s2"};
 
 }  // namespace
 

@@ -12,8 +12,8 @@
 #include "core/run_progress.hpp"
 #include "core/simulation.hpp"
 #include "core/steady_state.hpp"
-#include "output/checkpoint_file.hpp"
 #include "output/channel_placement.hpp"
+#include "output/checkpoint_file.hpp"
 #include "output/flood_envelope.hpp"
 #include "output/georeference.hpp"
 #include "output/particle_writer.hpp"
@@ -99,10 +99,10 @@ void put_checkpoint_case(CheckpointWriter& checkpoint, const Scene& scene) {
 void check_checkpoint_case(const CheckpointReader& checkpoint, const Scene& scene) {
   const std::string file = checkpoint.text("case.file");
   if (checkpoint.text("case.sha256") != scene.source_sha256)
-    throw CheckpointError(fmt::format("checkpoint '{}' was written by case '{}' (SHA-256 {}); '{}' is not that case "
-                                      "(SHA-256 {}): restart with the case file as it was",
-                                      checkpoint.path().string(), file, checkpoint.text("case.sha256"),
-                                      scene.source_file, scene.source_sha256));
+    throw CheckpointError(fmt::format(
+        "checkpoint '{}' was written by case '{}' (SHA-256 {}); '{}' is not that case "
+        "(SHA-256 {}): restart with the case file as it was",
+        checkpoint.path().string(), file, checkpoint.text("case.sha256"), scene.source_file, scene.source_sha256));
   if (checkpoint.text("case.overrides") != joined_overrides(scene)) {
     const auto listed = [](const std::string& text) {
       std::string words = text;
@@ -110,10 +110,10 @@ void check_checkpoint_case(const CheckpointReader& checkpoint, const Scene& scen
         if (c == '\n') c = ' ';
       return words.empty() ? std::string("none") : "--set " + words;
     };
-    throw CheckpointError(fmt::format("checkpoint '{}' was written with overrides {}, this run has {}: restart with "
-                                      "the same --set options",
-                                      checkpoint.path().string(), listed(checkpoint.text("case.overrides")),
-                                      listed(joined_overrides(scene))));
+    throw CheckpointError(fmt::format(
+        "checkpoint '{}' was written with overrides {}, this run has {}: restart with "
+        "the same --set options",
+        checkpoint.path().string(), listed(checkpoint.text("case.overrides")), listed(joined_overrides(scene))));
   }
 }
 
@@ -157,6 +157,10 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
   if (options.restart) {
     restart.emplace(*options.restart);
     check_checkpoint_case(*restart, scene);
+    if (!std::filesystem::exists(paths.profile))
+      throw CheckpointError(fmt::format(
+          "checkpoint '{}' goes on writing '{}', and there is no '{}': restart with -o {}", restart->path().string(),
+          restart->text("run.profile_path"), paths.profile.string(), restart->text("run.profile_path")));
   }
   if (!restart)
     for (const auto& path : {std::optional(paths.profile), paths.stations, paths.envelope, paths.particles,
@@ -245,9 +249,9 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
     return ResumePoint{static_cast<std::size_t>(restart->integer("run." + file + ".records")),
                        restart->number("run." + file + ".last_time_s")};
   };
-  ProfileWriter writer = restart ? ProfileWriter(paths.profile, std::move(layout), metadata, settings,
-                                                 resume_point("profile"))
-                                 : ProfileWriter(paths.profile, std::move(layout), metadata, settings, options.overwrite);
+  ProfileWriter writer =
+      restart ? ProfileWriter(paths.profile, std::move(layout), metadata, settings, resume_point("profile"))
+              : ProfileWriter(paths.profile, std::move(layout), metadata, settings, options.overwrite);
   const std::vector<double>& chainage = writer.layout().chainage_m;
   report.grid_points = chainage.size();
 
@@ -313,11 +317,11 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
   long long next_particle_id = 1;
   if (scene.output.particle_interval_s) {
     if (restart)
-      particle_writer.emplace(*paths.particles, settings, placement.crs().has_value(),
-                              ParticleTrajectoryWriter::Resume{
-                                  resume_point("particles"),
-                                  static_cast<std::size_t>(restart->integer("run.particles.observations")),
-                                  static_cast<std::size_t>(restart->integer("run.particles.trajectories"))});
+      particle_writer.emplace(
+          *paths.particles, settings, placement.crs().has_value(),
+          ParticleTrajectoryWriter::Resume{resume_point("particles"),
+                                           static_cast<std::size_t>(restart->integer("run.particles.observations")),
+                                           static_cast<std::size_t>(restart->integer("run.particles.trajectories"))});
     else
       particle_writer.emplace(*paths.particles, metadata, settings, options.overwrite,
                               placement.crs() ? &*placement.crs() : nullptr);
@@ -394,12 +398,14 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
   // envelopes, the steady windows, where each file stands), taken at the end of a step with every file synced, so
   // that the files hold all the checkpoint counts. Restored below when restarting.
   const auto clocks = [&] {
-    return std::array{std::pair{"run.station_clock.", &station_clock}, std::pair{"run.envelope_clock.", &envelope_clock},
+    return std::array{std::pair{"run.station_clock.", &station_clock},
+                      std::pair{"run.envelope_clock.", &envelope_clock},
                       std::pair{"run.particle_clock.", &particle_clock}, std::pair{"run.steady_clock.", &steady_clock}};
   };
   const auto write_checkpoint = [&] {
     CheckpointWriter checkpoint;
     put_checkpoint_case(checkpoint, scene);
+    checkpoint.put_text("run.profile_path", paths.profile.string());
     sim.save_state(checkpoint);
     checkpoint.put_integer("run.next_record", static_cast<long long>(next_record));
     checkpoint.put_integer("run.next_particle_id", next_particle_id);
@@ -454,7 +460,9 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
     if (options.progress) options.progress->update(sim);
     const bool stop = (options.stop_signal && options.stop_signal->load() != 0) ||
                       (options.stop_at_s && sim.time_s() >= *options.stop_at_s);
-    if (checkpoint_clock && checkpoint_clock->due(sim.time_s()) && !stop) {
+    // None at the end: there is nothing left to go on with.
+    const bool at_end = sim.time_s() >= scene.duration_s - 1e-9 * scene.duration_s;
+    if (checkpoint_clock && checkpoint_clock->due(sim.time_s()) && !stop && !at_end) {
       write_checkpoint();
       checkpoint_clock->take(sim.time_s());
     }
@@ -640,8 +648,7 @@ std::string format_report(const RunReport& r) {
   if (r.interrupted)
     s += fmt::format("INTERRUPTED: {}; every file is closed, the last record is the state at that time\n",
                      *r.interrupted);
-  if (r.checkpoint)
-    s += fmt::format("checkpoint at t = {:.9g} s: {}\n", *r.checkpoint_time_s, r.checkpoint->string());
+  if (r.checkpoint) s += fmt::format("checkpoint at t = {:.9g} s: {}\n", *r.checkpoint_time_s, r.checkpoint->string());
   return s;
 }
 

@@ -6,8 +6,8 @@
 #include <limits>
 #include <type_traits>
 
-#include "output/checkpoint_file.hpp"
 #include "core/initial_state.hpp"
+#include "output/checkpoint_file.hpp"
 #include "physics/ghost_walls.hpp"
 #include "physics/momentum_equation.hpp"
 #include "physics/neighbour_search.hpp"

@@ -72,9 +72,10 @@ CheckpointReader::CheckpointReader(const std::filesystem::path& path) : path_(pa
   };
   std::string format;
   if (!text_attribute(kFormatAttribute, format) || format != kFormat)
-    fail(fmt::format("not a swesph checkpoint (no global attribute {} = \"{}\"); checkpoints are the "
-                     "<output>_checkpoint.nc files a run writes",
-                     kFormatAttribute, kFormat));
+    fail(
+        fmt::format("not a swesph checkpoint (no global attribute {} = \"{}\"); checkpoints are the "
+                    "<output>_checkpoint.nc files a run writes",
+                    kFormatAttribute, kFormat));
   int variables = 0, attributes = 0;
   nc_inq_nvars(ncid, &variables);
   nc_inq_natts(ncid, &attributes);
@@ -117,9 +118,10 @@ CheckpointReader::CheckpointReader(const std::filesystem::path& path) : path_(pa
 }
 
 void CheckpointReader::missing(const std::string& name, const char* kind) const {
-  throw CheckpointError(fmt::format("checkpoint '{}' has no {} '{}': it was written by another version of swesph or "
-                                    "for another case",
-                                    path_.string(), kind, name));
+  throw CheckpointError(
+      fmt::format("checkpoint '{}' has no {} '{}': it was written by another version of swesph or "
+                  "for another case",
+                  path_.string(), kind, name));
 }
 
 double CheckpointReader::number(const std::string& name) const {
@@ -147,8 +149,7 @@ const std::string& CheckpointReader::text(const std::string& name) const {
 }
 
 bool CheckpointReader::has(const std::string& name) const {
-  return numbers_.count(name) != 0 || integers_.count(name) != 0 || arrays_.count(name) != 0 ||
-         texts_.count(name) != 0;
+  return numbers_.count(name) != 0 || integers_.count(name) != 0 || arrays_.count(name) != 0 || texts_.count(name) != 0;
 }
 
 std::vector<std::string> CheckpointReader::arrays_under(const std::string& prefix) const {

@@ -109,13 +109,14 @@ ParticleTrajectoryWriter::ParticleTrajectoryWriter(const std::filesystem::path& 
       (resume.observations > 0 &&
        (nc_get_var1_double(file_.ncid(), time_variable_.value, &last, &last_time) != NC_NOERR ||
         last_time != resume.snapshots.last_time_s)))
-    throw OutputError(fmt::format("particle file '{}' does not hold the {} observations of {} particles the "
-                                  "checkpoint follows; it is not the file the checkpoint's run wrote",
-                                  path.string(), resume.observations, resume.trajectories));
+    throw OutputError(
+        fmt::format("particle file '{}' does not hold the {} observations of {} particles the "
+                    "checkpoint follows; it is not the file the checkpoint's run wrote",
+                    path.string(), resume.observations, resume.trajectories));
   std::vector<long long> ids(resume.trajectories);
   const std::array<std::size_t, 1> start{0}, count{ids.size()};
-  if (!ids.empty() &&
-      nc_get_vara_longlong(file_.ncid(), trajectory_variable_.value, start.data(), count.data(), ids.data()) != NC_NOERR)
+  if (!ids.empty() && nc_get_vara_longlong(file_.ncid(), trajectory_variable_.value, start.data(), count.data(),
+                                           ids.data()) != NC_NOERR)
     throw OutputError(fmt::format("particle file '{}': cannot read its trajectory ids", path.string()));
   for (std::size_t k = 0; k < ids.size(); ++k) trajectory_index_of_id_.emplace(ids[k], static_cast<int>(k));
   records_written_ = resume.snapshots.records;

@@ -118,14 +118,11 @@ ProfileWriter::ProfileWriter(const std::filesystem::path& path, ProfileLayout la
       settings_(settings),
       chainage_count_(layout_.chainage_m.size()) {
   check_resume_point(file_, resume);
-  const DimensionId chainage{[&] {
-    int id = -1;
-    nc_inq_dimid(file_.ncid(), "chainage", &id);
-    return id;
-  }()};
-  if (chainage.value < 0 || file_.dimension_length(chainage) != chainage_count_)
-    throw OutputError(fmt::format("profile file '{}' does not have the case's {} chainage points", path.string(),
-                                  chainage_count_));
+  nc_inq_dimid(file_.ncid(), "time", &time_dimension_.value);
+  nc_inq_dimid(file_.ncid(), "chainage", &chainage_dimension_.value);
+  if (chainage_dimension_.value < 0 || file_.dimension_length(chainage_dimension_) != chainage_count_)
+    throw OutputError(
+        fmt::format("profile file '{}' does not have the case's {} chainage points", path.string(), chainage_count_));
   time_variable_ = file_.variable("time");
   bed_variable_ = file_.variable("mesh1d_node_z");
   for (const ProfileField field : layout_.fields) {

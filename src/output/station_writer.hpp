@@ -25,8 +25,8 @@
 #include "output/georeference.hpp"
 #include "output/netcdf_file.hpp"
 #include "output/output_metadata.hpp"
-#include "output/resume_point.hpp"
 #include "output/profile_interpolation.hpp"
+#include "output/resume_point.hpp"
 
 namespace swesph {
 

@@ -6,8 +6,8 @@
 
 #include <cmath>
 
-#include "output/checkpoint_file.hpp"
 #include "core/simulation.hpp"
+#include "output/checkpoint_file.hpp"
 #include "scene/case_file.hpp"
 
 namespace swesph {

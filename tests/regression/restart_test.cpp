@@ -1,0 +1,228 @@
+// Checkpoint and restart, with the real swesph binary: a run stopped (--stop-at, SIGTERM) or killed (SIGKILL) and
+// restarted from its checkpoint ends with files whose every variable equals, bit for bit, that of the same run
+// never stopped: the profile, station, envelope and particle files, through open ends, with the transport module's
+// constituents and bed. A restart from another case, other --set options, a file that is not a checkpoint, or
+// output files the checkpoint's run did not write is refused with exit code 2 and a message saying why.
+#include <gtest/gtest.h>
+#include <netcdf.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "support/netcdf_read_back.hpp"
+#include "support/process.hpp"
+#include "support/scratch_directory_test.hpp"
+
+namespace {
+
+using swesph::testing::CommandOutcome;
+using swesph::testing::quoted;
+using swesph::testing::run_command;
+
+CommandOutcome run_swesph(const std::string& arguments) {
+  return run_command(std::string(SWESPH_BINARY) + " " + arguments);
+}
+
+std::string shipped(const std::string& stem) {
+  return quoted(std::filesystem::path(SWESPH_CASES_DIR) / (stem + ".toml"));
+}
+
+// Every difference between the variables of two netCDF files: a variable in one only, another type, other
+// dimension lengths, or other bytes in its values (NaN and fill values compare by their bits). Attributes are not
+// compared: history and run_summary hold the wall time.
+std::vector<std::string> data_differences(const std::filesystem::path& a, const std::filesystem::path& b) {
+  std::vector<std::string> differences;
+  int file_a = -1, file_b = -1;
+  if (nc_open(a.c_str(), NC_NOWRITE, &file_a) != NC_NOERR) return {"cannot open " + a.string()};
+  if (nc_open(b.c_str(), NC_NOWRITE, &file_b) != NC_NOERR) {
+    nc_close(file_a);
+    return {"cannot open " + b.string()};
+  }
+  const auto read = [](int file, int variable, std::string& name, nc_type& type, std::vector<std::size_t>& shape,
+                       std::vector<unsigned char>& bytes) {
+    char text[NC_MAX_NAME + 1] = {};
+    int rank = 0;
+    int dimensions[NC_MAX_VAR_DIMS] = {};
+    nc_inq_var(file, variable, text, &type, &rank, dimensions, nullptr);
+    name = text;
+    shape.assign(static_cast<std::size_t>(rank), 0);
+    std::size_t count = 1;
+    for (int d = 0; d < rank; ++d) {
+      nc_inq_dimlen(file, dimensions[d], &shape[static_cast<std::size_t>(d)]);
+      count *= shape[static_cast<std::size_t>(d)];
+    }
+    std::size_t size = 0;
+    nc_inq_type(file, type, nullptr, &size);
+    bytes.assign(count * size, 0);
+    if (!bytes.empty()) nc_get_var(file, variable, bytes.data());
+  };
+  int count_a = 0, count_b = 0;
+  nc_inq_nvars(file_a, &count_a);
+  nc_inq_nvars(file_b, &count_b);
+  if (count_a != count_b)
+    differences.push_back(std::to_string(count_a) + " variables against " + std::to_string(count_b));
+  for (int v = 0; v < count_a; ++v) {
+    std::string name, name_b;
+    nc_type type = NC_NAT, type_b = NC_NAT;
+    std::vector<std::size_t> shape, shape_b;
+    std::vector<unsigned char> bytes, bytes_b;
+    read(file_a, v, name, type, shape, bytes);
+    int variable_b = -1;
+    if (nc_inq_varid(file_b, name.c_str(), &variable_b) != NC_NOERR) {
+      differences.push_back(name + ": only in " + a.filename().string());
+      continue;
+    }
+    read(file_b, variable_b, name_b, type_b, shape_b, bytes_b);
+    if (type != type_b || shape != shape_b)
+      differences.push_back(name + ": another type or shape");
+    else if (bytes != bytes_b)
+      differences.push_back(name + ": other values");
+  }
+  nc_close(file_a);
+  nc_close(file_b);
+  return differences;
+}
+
+class Restart : public swesph::testing::ScratchDirectoryTest {
+ protected:
+  std::filesystem::path file(const std::string& name) const { return output_dir_ / name; }
+  // Each file of run a beside the same file of run b (a.nc, a_stations.nc, ...) has the same data.
+  void expect_same_files(const std::string& a, const std::string& b, const std::vector<std::string>& suffixes) {
+    for (const std::string& suffix : suffixes) {
+      SCOPED_TRACE(a + suffix);
+      ASSERT_TRUE(std::filesystem::exists(file(b + suffix + ".nc")));
+      const std::vector<std::string> differences = data_differences(file(a + suffix + ".nc"), file(b + suffix + ".nc"));
+      EXPECT_TRUE(differences.empty()) << ::testing::PrintToString(differences);
+    }
+  }
+};
+
+}  // namespace
+
+TEST_F(Restart, StoppedDamBreakGoesOnBitForBit) {
+  const std::string run = "run " + shipped("dam_break_wet_0.1") + " --quiet -o ";
+  ASSERT_EQ(run_swesph(run + quoted(file("a.nc"))).exit_code, 0);
+  const CommandOutcome stopped = run_swesph(run + quoted(file("b.nc")) + " --stop-at 2.5");
+  ASSERT_EQ(stopped.exit_code, 0) << stopped.output;
+  // It says how to go on, and the checkpoint is where it says.
+  EXPECT_NE(stopped.output.find("to go on: swesph run"), std::string::npos) << stopped.output;
+  EXPECT_NE(stopped.output.find("--restart " + file("b_checkpoint.nc").string()), std::string::npos) << stopped.output;
+  swesph::testing::ReadOnlyNetcdfFile partial(file("b.nc"));
+  EXPECT_EQ(partial.text_attribute(nullptr, "run_status").rfind("stopped at t = 2.5", 0), 0u);
+  partial.close();
+  const CommandOutcome resumed =
+      run_swesph(run + quoted(file("b.nc")) + " --restart " + quoted(file("b_checkpoint.nc")));
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  expect_same_files("a", "b", {""});
+  swesph::testing::ReadOnlyNetcdfFile finished(file("b.nc"));
+  EXPECT_EQ(finished.text_attribute(nullptr, "run_status"), "complete");
+}
+
+// The pollutant spill: open ends at both sides, a constituent with decay and dispersion, stations, the envelope and
+// the particle trajectories, stopped between records and restarted.
+TEST_F(Restart, SpillThroughOpenEndsGoesOnBitForBitInEveryFile) {
+  const std::string run = "run " + shipped("pollutant_spill") +
+                          " --quiet --set scene.duration=900 --set output.particle_interval=60 --set "
+                          "envelope.interval=30 -o ";
+  ASSERT_EQ(run_swesph(run + quoted(file("a.nc"))).exit_code, 0);
+  const CommandOutcome stopped = run_swesph(run + quoted(file("b.nc")) + " --stop-at 410");
+  ASSERT_EQ(stopped.exit_code, 0) << stopped.output;
+  const CommandOutcome resumed =
+      run_swesph(run + quoted(file("b.nc")) + " --restart " + quoted(file("b_checkpoint.nc")));
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  expect_same_files("a", "b", {"", "_stations", "_envelope", "_particles"});
+  swesph::testing::ReadOnlyNetcdfFile finished(file("b.nc"));
+  EXPECT_NE(finished.text_attribute(nullptr, "run_summary").find("restarted from a checkpoint at t = 410."),
+            std::string::npos);
+}
+
+// A run that went on past its last periodic checkpoint (here: to the end, as a run killed later would have) and
+// restarts from it writes the records after it again, identically: suspended sediment with its bed store, and
+// odeint's reactions.
+TEST_F(Restart, FromAPeriodicCheckpointRewritesTheRecordsAfterIt) {
+  const std::string run = "run " + shipped("sediment_flume") +
+                          " --quiet --set scene.duration=300 --set output.checkpoint_interval=100 --set "
+                          "transport.reactions='\"odeint\"' -o ";
+  ASSERT_EQ(run_swesph(run + quoted(file("a.nc"))).exit_code, 0);
+  ASSERT_EQ(run_swesph(run + quoted(file("b.nc"))).exit_code, 0);
+  swesph::testing::ReadOnlyNetcdfFile checkpoint(file("b_checkpoint.nc"));
+  const double checkpoint_time = checkpoint.values<double>("time_s", 1)[0];
+  checkpoint.close();
+  EXPECT_GE(checkpoint_time, 200.0);  // the last one before the end (none is written at the end)
+  EXPECT_LT(checkpoint_time, 300.0);
+  const CommandOutcome resumed =
+      run_swesph(run + quoted(file("b.nc")) + " --restart " + quoted(file("b_checkpoint.nc")));
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  expect_same_files("a", "b", {"", "_stations"});
+}
+
+// A run to a steady state: the steady-window sums carry over, so the restarted run becomes steady at the same
+// window and writes the same steady means.
+TEST_F(Restart, SteadyJumpReachesTheSameSteadyWindow) {
+  const std::string run = "run " + shipped("hydraulic_jump_fr2.3") + " --quiet -o ";
+  ASSERT_EQ(run_swesph(run + quoted(file("a.nc"))).exit_code, 0);
+  ASSERT_EQ(run_swesph(run + quoted(file("b.nc")) + " --stop-at 77.7").exit_code, 0);
+  const CommandOutcome resumed =
+      run_swesph(run + quoted(file("b.nc")) + " --restart " + quoted(file("b_checkpoint.nc")));
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  expect_same_files("a", "b", {""});
+}
+
+// SIGTERM, as a batch system sends at the end of a job's time: the run writes a checkpoint with its last record, and
+// the restart finishes it as if it had never stopped.
+TEST_F(Restart, AfterSigtermGoesOnBitForBit) {
+  ASSERT_EQ(run_swesph("run --quiet --set output.interval=0.05 -o " + quoted(file("a.nc"))).exit_code, 0);
+  setenv("HDF5_USE_FILE_LOCKING", "FALSE", 1);
+  const std::filesystem::path stopped = file("b.nc");
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    execl(SWESPH_BINARY, SWESPH_BINARY, "run", "--quiet", "--set", "output.interval=0.05", "-o", stopped.c_str(),
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (swesph::testing::records_in(stopped) < 3 && std::chrono::steady_clock::now() < give_up)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_EQ(kill(child, SIGTERM), 0);
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  ASSERT_EQ(WEXITSTATUS(status), 128 + SIGTERM) << "the run ended before the signal reached it";
+  const CommandOutcome resumed = run_swesph("run --quiet --set output.interval=0.05 -o " + quoted(stopped) +
+                                            " --restart " + quoted(file("b_checkpoint.nc")));
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  expect_same_files("a", "b", {""});
+}
+
+TEST_F(Restart, RefusesAnotherCaseOtherOverridesOrOtherFiles) {
+  const std::string run = "run " + shipped("dam_break_wet_0.1") + " --quiet -o " + quoted(file("b.nc"));
+  ASSERT_EQ(run_swesph(run + " --stop-at 1").exit_code, 0);
+  const std::string checkpoint = " --restart " + quoted(file("b_checkpoint.nc"));
+  struct Refusal {
+    std::string arguments, message;
+  };
+  const std::vector<Refusal> refusals{
+      {run + " --set friction.manning_n=0.01" + checkpoint, "restart with the same --set options"},
+      {"run " + shipped("dam_break_wet_0.5") + " --quiet -o " + quoted(file("b.nc")) + checkpoint,
+       "restart with the case file as it was"},
+      {run + " --restart " + quoted(file("b.nc")), "not a swesph checkpoint"},
+      {run + " --restart " + quoted(file("missing.nc")), "cannot open it"},
+      {"run " + shipped("dam_break_wet_0.1") + " --quiet -o " + quoted(file("other.nc")) + checkpoint, "other.nc"},
+  };
+  for (const Refusal& refusal : refusals) {
+    SCOPED_TRACE(refusal.arguments);
+    const CommandOutcome outcome = run_swesph(refusal.arguments);
+    EXPECT_EQ(outcome.exit_code, 2) << outcome.output;
+    EXPECT_NE(outcome.output.find(refusal.message), std::string::npos) << outcome.output;
+  }
+  // Nothing refused wrote anything: the stopped run's files are as they were, and it still goes on.
+  EXPECT_FALSE(std::filesystem::exists(file("other.nc")));
+  EXPECT_EQ(run_swesph(run + checkpoint).exit_code, 0);
+}
