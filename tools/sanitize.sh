@@ -17,9 +17,10 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS="$f
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined"
 cmake --build build-asan -j"$jobs"
 
-# halt_on_error: the first report ends the process (UBSan would otherwise print and carry on). The extremes are
-# left out as in CI, and so are the long studies, the benchmarks and the optional QGIS check.
+# halt_on_error: the first report ends the process (UBSan would otherwise print and carry on). The labels are the
+# default run's (extremes in their bounded form included); the long studies, the benchmarks and the optional QGIS
+# check are left out, as there.
 export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:abort_on_error=0${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
 cd build-asan
-ctest --output-on-failure -j"$jobs" -LE "verification_full|benchmark|qgis|extreme"
+ctest --output-on-failure -j"$jobs" -LE "verification_full|benchmark|qgis"

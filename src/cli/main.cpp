@@ -318,6 +318,7 @@ int main(int argc, char** argv) {
       resume += " --restart " + swesph::shell_word(report.checkpoint->string());
       std::cerr << "swesph run: " << *report.interrupted << "; the files end there (" << options.output.string()
                 << "); to go on: " << resume << "\n";
+      if (report.out_of_room) return exit_bad_input;
       return report.stop_signal != 0 ? 128 + report.stop_signal : 0;
     }
     if (report.failure && quiet) std::cerr << "FAILED: " << *report.failure << "\n";
@@ -341,8 +342,11 @@ int main(int argc, char** argv) {
     std::cerr << "error: " << e.what() << "\n";
     return exit_bad_input;
   } catch (const swesph::OutputError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return exit_bad_input;
+    std::cerr << "error: " << e.what() << std::endl;
+    // A file whose writes failed (a full disk, the ulimit -f size limit) cannot be closed, and HDF5's exit handler,
+    // closing it again, crashes (Debian 12's HDF5 1.10.8). Every other file is closed by now: leave without it.
+    std::cout.flush();
+    std::_Exit(exit_bad_input);
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 1;

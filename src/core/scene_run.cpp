@@ -8,6 +8,7 @@
 #include <fstream>
 #include <functional>
 
+#include "core/output_room.hpp"
 #include "core/output_schedule.hpp"
 #include "core/run_progress.hpp"
 #include "core/simulation.hpp"
@@ -351,6 +352,19 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
                                                  .lon_deg = places.lon_deg,
                                                  .lat_deg = places.lat_deg});
   };
+  // Before each record: room on the disk for a few more and a checkpoint (core/output_room.hpp). A checkpoint holds
+  // about 20 double columns per particle (the core's, the modules', the buffers').
+  std::vector<std::filesystem::path> growing{paths.profile};
+  for (const auto& path : {paths.stations, paths.particles})
+    if (path) growing.push_back(*path);
+  OutputRoom room(growing);
+  struct NoRoom {
+    std::string why;
+  };
+  const auto ensure_room = [&] {
+    const auto checkpoint_bytes = static_cast<std::uintmax_t>(sim.particles().size() + 1000) * 20 * sizeof(double);
+    if (std::optional<std::string> why = room.shortage(checkpoint_bytes)) throw NoRoom{*why};
+  };
   // Samples are taken at the current state when due: at t = 0, after every step, and (final) at the last record,
   // so that the end of the run is always sampled. They never shorten a step.
   // grid: the output grid at this time if the caller has it already; each interpolation is done at most once.
@@ -371,6 +385,7 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
     const auto take = [&](std::optional<SampleClock>& clock, const auto& sample) {
       if (!clock) return;
       if (clock->due(now) || (final && (!clock->taken_any() || clock->last_taken_s() < now))) {
+        ensure_room();
         sample();
         clock->take(now);
       }
@@ -486,6 +501,7 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
       }
       const bool steady_now = monitor && monitor->steady();
       if (times[next_record] > now && !steady_now) continue;
+      ensure_room();  // before the record is counted: a stop here leaves it to the restart
       ++next_record;
       const bool last = next_record == times.size() || steady_now;
       if (last) take_due_samples(true, &grid());
@@ -502,6 +518,12 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
     report.failure = e.what();
     report.failure_snapshot = failure_snapshot;
     write_particle_snapshot(failure_snapshot, sim);
+  } catch (const NoRoom& stop) {
+    // Stopped before the disk filled: every file is whole; the checkpoint (for which there is room) goes on later.
+    write_checkpoint();
+    report.interrupted =
+        fmt::format("stopped at t = {:.6g} s (step {}): {}", sim.time_s(), sim.stats().steps, stop.why);
+    report.out_of_room = true;
   } catch (const Interrupted&) {
     // A checkpoint of the state now, to restart from; then finish as a run that ended here: a last record of the
     // state now, every file closed and stamped.

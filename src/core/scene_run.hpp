@@ -59,9 +59,10 @@ struct RunReport {
   std::optional<std::filesystem::path> failure_snapshot;  // the particles as they were when it failed (CSV)
   std::optional<std::string> interrupted;                 // stopped by a signal: a last record at that time
   int stop_signal = 0;                                    // 0 when --stop-at stopped it
-  std::optional<std::filesystem::path> checkpoint;        // the last checkpoint written, if any
-  std::optional<double> checkpoint_time_s;                // its time
-  std::optional<double> restarted_from_s;                 // a restarted run: the checkpoint's time
+  bool out_of_room = false;  // stopped because the disk (or ulimit -f) would not hold more (core/output_room.hpp)
+  std::optional<std::filesystem::path> checkpoint;  // the last checkpoint written, if any
+  std::optional<double> checkpoint_time_s;          // its time
+  std::optional<double> restarted_from_s;           // a restarted run: the checkpoint's time
 };
 
 class RunProgress;

@@ -6,6 +6,8 @@
 #include <netcdf.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstdint>
 #include <functional>
 #include <numeric>
 #include <vector>
@@ -24,10 +26,27 @@ std::string describe_variable(int ncid, VariableId variable) {
   return fmt::format("(variable id {})", variable.value);
 }
 
+// HDF5 reports a full disk as a bare "HDF error": say what the system said, and how much room is left, so that
+// the user knows to free space (or raise the file size limit) rather than suspect the file.
+std::string out_of_room(const std::filesystem::path& path, int system_error) {
+  std::error_code ignored;
+  const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+  const std::filesystem::space_info space = std::filesystem::space(folder, ignored);
+  constexpr std::uintmax_t kNearlyFull = 1u << 20;  // less than a record of a large run
+  if (system_error == EFBIG)
+    return "; the file has reached the largest size this process may write (ulimit -f): raise the limit";
+  if (system_error == ENOSPC || system_error == EDQUOT || (!ignored && space.available < kNearlyFull))
+    return fmt::format("; the disk holding it is full ({} bytes free{}): free some space or write elsewhere with -o",
+                       ignored ? 0 : space.available, system_error == EDQUOT ? ", or the quota is used up" : "");
+  return {};
+}
+
 [[noreturn]] void throw_output_error(const std::filesystem::path& path, std::string_view variable,
                                      std::string_view action, int status) {
-  throw OutputError(fmt::format("netCDF error in file '{}', variable '{}', while {}: {} (netCDF status {})",
-                                path.string(), variable, action, nc_strerror(status), status));
+  const int system_error = errno;
+  throw OutputError(fmt::format("netCDF error in file '{}', variable '{}', while {}: {} (netCDF status {}){}",
+                                path.string(), variable, action, nc_strerror(status), status,
+                                out_of_room(path, system_error)));
 }
 
 }  // namespace

@@ -72,6 +72,21 @@ ProfileWriter::ProfileWriter(const std::filesystem::path& path, ProfileLayout la
       metadata_(metadata),
       settings_(settings),
       chainage_count_(layout_.chainage_m.size()) {
+  try {
+    write_header();
+  } catch (...) {
+    // A file with half a header (a full disk) is of no use and would block the rerun without --overwrite.
+    try {
+      file_.close();
+    } catch (...) {
+    }
+    std::error_code ignored;
+    std::filesystem::remove(path, ignored);
+    throw;
+  }
+}
+
+void ProfileWriter::write_header() {
   define_mesh_and_place();
   define_field_variables();
   write_global_attributes(file_, metadata_,

@@ -93,6 +93,7 @@ class ProfileWriter {
   void close();
 
  private:
+  void write_header();  // the header and the time-independent variables, synced
   void define_mesh_and_place();
   void define_field_variables();
   void put_node_attributes(VariableId variable);  // mesh, location, coordinates, grid_mapping

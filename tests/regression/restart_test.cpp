@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <netcdf.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -87,6 +88,38 @@ std::vector<std::string> data_differences(const std::filesystem::path& a, const 
   nc_close(file_a);
   nc_close(file_b);
   return differences;
+}
+
+// swesph run with arguments in a child process whose files may not grow past file_size_limit bytes (ulimit -f,
+// SIGXFSZ ignored, so that a write past it fails as on a full disk); its exit code, its stderr in log.
+int run_with_file_size_limit(const std::vector<std::string>& arguments, rlim_t file_size_limit,
+                             const std::filesystem::path& log) {
+  const pid_t child = fork();
+  if (child == 0) {
+    if (std::freopen(log.c_str(), "w", stderr) == nullptr) _exit(126);
+    const rlimit limit{file_size_limit, file_size_limit};
+    if (setrlimit(RLIMIT_FSIZE, &limit) != 0) _exit(125);
+    signal(SIGXFSZ, SIG_IGN);
+    std::vector<char*> argv{const_cast<char*>(SWESPH_BINARY), const_cast<char*>("run")};
+    for (const std::string& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(SWESPH_BINARY, argv.data());
+    _exit(127);
+  }
+  int status = 0;
+  waitpid(child, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string text_of(const std::filesystem::path& path) {
+  std::FILE* file = std::fopen(path.c_str(), "r");
+  std::string text;
+  if (file == nullptr) return text;
+  char buffer[4096];
+  std::size_t read = 0;
+  while ((read = std::fread(buffer, 1, sizeof buffer, file)) > 0) text.append(buffer, read);
+  std::fclose(file);
+  return text;
 }
 
 class Restart : public swesph::testing::ScratchDirectoryTest {
@@ -225,4 +258,38 @@ TEST_F(Restart, RefusesAnotherCaseOtherOverridesOrOtherFiles) {
   // Nothing refused wrote anything: the stopped run's files are as they were, and it still goes on.
   EXPECT_FALSE(std::filesystem::exists(file("other.nc")));
   EXPECT_EQ(run_swesph(run + checkpoint).exit_code, 0);
+}
+
+// A disk that fills (here: the file size limit, which fails a write the same way) must not leave an HDF5 file that
+// no reader opens. The run looks ahead and stops while there is room for a checkpoint: exit code 2, a message saying
+// what ran short, every record before it readable; once there is room, the restart ends as the run never stopped.
+TEST_F(Restart, ARunOutOfRoomStopsWholeAndGoesOnOnceThereIsRoom) {
+  const std::string interval = "output.interval=0.1";
+  ASSERT_EQ(run_swesph("run --quiet --set " + interval + " -o " + quoted(file("a.nc"))).exit_code, 0);
+  // The whole run writes about 9 MB; 2.5 MB holds the header and a few records.
+  const int code =
+      run_with_file_size_limit({"--quiet", "--set", interval, "-o", file("b.nc").string()}, 2500 * 1024, file("b.log"));
+  const std::string message = text_of(file("b.log"));
+  EXPECT_EQ(code, 2) << message;
+  EXPECT_NE(message.find("file size limit (ulimit -f"), std::string::npos) << message;
+  EXPECT_NE(message.find("--restart"), std::string::npos) << message;
+  {
+    swesph::testing::ReadOnlyNetcdfFile partial(file("b.nc"));
+    ASSERT_EQ(partial.status, NC_NOERR) << "the stopped run's file does not open";
+    EXPECT_GE(partial.dimension_length("time"), 1u);
+    EXPECT_NE(partial.text_attribute(nullptr, "run_status").find("raise the limit, then restart"), std::string::npos);
+  }
+  const CommandOutcome resumed = run_swesph("run --quiet --set " + interval + " -o " + quoted(file("b.nc")) +
+                                            " --restart " + quoted(file("b_checkpoint.nc")));
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  expect_same_files("a", "b", {""});
+}
+
+// No room even for the header: exit code 2 with the reason, and no half-written file left behind.
+TEST_F(Restart, NoRoomForTheHeaderLeavesNoFile) {
+  const int code = run_with_file_size_limit({"--quiet", "-o", file("c.nc").string()}, 64 * 1024, file("c.log"));
+  const std::string message = text_of(file("c.log"));
+  EXPECT_EQ(code, 2) << message;
+  EXPECT_NE(message.find("ulimit -f"), std::string::npos) << message;
+  EXPECT_FALSE(std::filesystem::exists(file("c.nc")));
 }
