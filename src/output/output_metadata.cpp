@@ -39,6 +39,15 @@ NetcdfFile create_output_file(const std::filesystem::path& path, bool overwrite)
   return NetcdfFile::create(path, overwrite ? NetcdfFile::CreateMode::Overwrite : NetcdfFile::CreateMode::FailIfExists);
 }
 
+void discard_new_file(NetcdfFile& file, const std::filesystem::path& path) {
+  try {
+    file.close();
+  } catch (const OutputError&) {
+  }
+  std::error_code ignored;
+  std::filesystem::remove(path, ignored);
+}
+
 std::vector<double> with_fill_values(std::span<const double> values) {
   std::vector<double> filled(values.begin(), values.end());
   for (double& value : filled) {

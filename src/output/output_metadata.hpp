@@ -34,6 +34,9 @@ void refuse_existing_output(const std::filesystem::path& path, bool overwrite);
 // A new netCDF-4 output file at path, after refuse_existing_output; without overwrite, NC_NOCLOBBER also keeps a
 // file created between the check and the create intact.
 NetcdfFile create_output_file(const std::filesystem::path& path, bool overwrite);
+// Closes (ignoring errors) and removes a new file whose header could not be written (a full disk): a file with
+// half a header is of no use and would block the rerun without --overwrite.
+void discard_new_file(NetcdfFile& file, const std::filesystem::path& path);
 // The values with NaN replaced by field_fill_value (declared below), as float fields store missing values.
 std::vector<double> with_fill_values(std::span<const double> values);
 

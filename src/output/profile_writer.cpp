@@ -75,13 +75,7 @@ ProfileWriter::ProfileWriter(const std::filesystem::path& path, ProfileLayout la
   try {
     write_header();
   } catch (...) {
-    // A file with half a header (a full disk) is of no use and would block the rerun without --overwrite.
-    try {
-      file_.close();
-    } catch (...) {
-    }
-    std::error_code ignored;
-    std::filesystem::remove(path, ignored);
+    discard_new_file(file_, path);
     throw;
   }
 }

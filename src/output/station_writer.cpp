@@ -253,13 +253,7 @@ StationWriter::StationWriter(const std::filesystem::path& path, std::span<const 
     define_header(stations, placement, define_crs, metadata, extra_fields);
     file_.sync();  // a run killed before its first record still leaves a readable header
   } catch (...) {
-    // A file with half a header is of no use and would block the rerun without --overwrite.
-    try {
-      file_.close();
-    } catch (...) {
-    }
-    std::error_code ignored;
-    std::filesystem::remove(path, ignored);
+    discard_new_file(file_, path);
     throw;
   }
 }
