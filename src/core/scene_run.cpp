@@ -99,6 +99,11 @@ void put_checkpoint_case(CheckpointWriter& checkpoint, const Scene& scene) {
 
 void check_checkpoint_case(const CheckpointReader& checkpoint, const Scene& scene) {
   const std::string file = checkpoint.text("case.file");
+  if (checkpoint.text("swesph_version") != SWESPH_VERSION)
+    throw CheckpointError(
+        fmt::format("checkpoint '{}' was written by swesph {}, this is swesph {}: restart with the "
+                    "version that wrote it",
+                    checkpoint.path().string(), checkpoint.text("swesph_version"), SWESPH_VERSION));
   if (checkpoint.text("case.sha256") != scene.source_sha256)
     throw CheckpointError(fmt::format(
         "checkpoint '{}' was written by case '{}' (SHA-256 {}); '{}' is not that case "
@@ -158,10 +163,13 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
   if (options.restart) {
     restart.emplace(*options.restart);
     check_checkpoint_case(*restart, scene);
-    if (!std::filesystem::exists(paths.profile))
-      throw CheckpointError(fmt::format(
-          "checkpoint '{}' goes on writing '{}', and there is no '{}': restart with -o {}", restart->path().string(),
-          restart->text("run.profile_path"), paths.profile.string(), restart->text("run.profile_path")));
+    for (const auto& path : {std::optional(paths.profile), paths.stations, paths.particles})
+      if (path && !std::filesystem::exists(*path))
+        throw CheckpointError(
+            fmt::format("checkpoint '{}' goes on writing the files of '{}', and there is no '{}': "
+                        "restart with -o {}",
+                        restart->path().string(), restart->text("run.profile_path"), path->string(),
+                        restart->text("run.profile_path")));
   }
   if (!restart)
     for (const auto& path : {std::optional(paths.profile), paths.stations, paths.envelope, paths.particles,
@@ -352,25 +360,41 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
                                                  .lon_deg = places.lon_deg,
                                                  .lat_deg = places.lat_deg});
   };
-  // Before each record: room on the disk for a few more and a checkpoint (core/output_room.hpp). A checkpoint holds
-  // about 20 double columns per particle (the core's, the modules', the buffers').
+  // Before each record: room on the disk for a few more and a checkpoint (core/output_room.hpp). Until a record
+  // has shown how much the files grow, a record is taken to be as large as it is uncompressed: 4 bytes per grid
+  // node and field (and per station and field), 8 per particle and particle variable. A checkpoint holds about 32
+  // doubles per particle (the core's columns, the modules', the buffers') and 12 per grid node (envelopes, steady
+  // windows), or what the last one took.
   std::vector<std::filesystem::path> growing{paths.profile};
   for (const auto& path : {paths.stations, paths.particles})
     if (path) growing.push_back(*path);
-  OutputRoom room(growing);
+  const std::size_t nodes = chainage.size(), fields_per_node = scene.output.fields.size() + station_extras.size();
+  const std::uintmax_t record_bytes =
+      4 * (nodes + stations.size()) * (fields_per_node + 1) +
+      (particle_writer ? 8 * 10 * static_cast<std::uintmax_t>(sim.particles().size()) : 0);
+  OutputRoom room(growing, record_bytes);
+  const auto checkpoint_bytes = [&] {
+    std::error_code none;
+    const std::uintmax_t last = std::filesystem::file_size(paths.checkpoint, none);
+    const std::uintmax_t estimate = 8 * (32 * static_cast<std::uintmax_t>(sim.particles().size()) + 12 * nodes);
+    return none ? estimate : std::max(estimate, last);
+  };
   struct NoRoom {
     std::string why;
   };
   const auto ensure_room = [&] {
-    const auto checkpoint_bytes = static_cast<std::uintmax_t>(sim.particles().size() + 1000) * 20 * sizeof(double);
-    if (std::optional<std::string> why = room.shortage(checkpoint_bytes)) throw NoRoom{*why};
+    if (std::optional<std::string> why = room.shortage(checkpoint_bytes())) throw NoRoom{*why};
   };
   // Samples are taken at the current state when due: at t = 0, after every step, and (final) at the last record,
   // so that the end of the run is always sampled. They never shorten a step.
   // grid: the output grid at this time if the caller has it already; each interpolation is done at most once.
-  // particles: false at a stop, which leaves the particle file at its last due snapshot (a restart, going on from
-  // the stop's checkpoint, appends the next one in its place).
-  const auto take_due_samples = [&](bool final, const ProfileFields* grid, bool particles = true) {
+  // check_room: look for room first, once, if any sample is due (false where the caller has just looked, and at a
+  // stop). particles: false at a stop, which leaves the particle file at its last due snapshot (a restart, going on
+  // from the stop's checkpoint, appends the next one in its place).
+  struct SampleOptions {
+    bool check_room = true, particles = true;
+  };
+  const auto take_due_samples = [&](bool final, const ProfileFields* grid, SampleOptions what = {}) {
     const double now = sim.time_s();
     std::optional<ProfileFields> grid_here, at_stations;
     const auto grid_fields = [&]() -> const ProfileFields& {
@@ -382,13 +406,16 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
       if (!at_stations) at_stations = fields_at(station_chainage);
       return *at_stations;
     };
+    const auto is_due = [&](const std::optional<SampleClock>& clock) {
+      return clock && (clock->due(now) || (final && (!clock->taken_any() || clock->last_taken_s() < now)));
+    };
+    const bool particles = what.particles && is_due(particle_clock);
+    // Before anything is taken: a stop for want of room leaves no clock ahead of the checkpoint.
+    if (what.check_room && (is_due(station_clock) || is_due(envelope_clock) || particles)) ensure_room();
     const auto take = [&](std::optional<SampleClock>& clock, const auto& sample) {
-      if (!clock) return;
-      if (clock->due(now) || (final && (!clock->taken_any() || clock->last_taken_s() < now))) {
-        ensure_room();
-        sample();
-        clock->take(now);
-      }
+      if (!is_due(clock)) return;
+      sample();
+      clock->take(now);
     };
     take(station_clock,
          [&] { station_writer->write_record(now, station_fields(), module_fields_at(station_chainage)); });
@@ -504,7 +531,7 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
       ensure_room();  // before the record is counted: a stop here leaves it to the restart
       ++next_record;
       const bool last = next_record == times.size() || steady_now;
-      if (last) take_due_samples(true, &grid());
+      if (last) take_due_samples(true, &grid(), {.check_room = false});
       // The records carry no bed: the header's is the bed (plus a module's bed level change where the bed moves).
       writer.write_record(now, grid(), {sim.ledger().current, sim.ledger().inflow(), sim.ledger().outflow()},
                           module_fields_at(chainage), module_scalars());
@@ -536,14 +563,14 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
                                                                now, sim.stats().steps);
     if (writer.records_written() == 0 || now > writer.last_time_s()) {
       const ProfileFields grid = grid_now();
-      take_due_samples(true, &grid, /*particles=*/false);
+      take_due_samples(true, &grid, {.check_room = false, .particles = false});
       writer.write_record(now, grid, {sim.ledger().current, sim.ledger().inflow(), sim.ledger().outflow()},
                           module_fields_at(chainage), module_scalars());
       report.records.push_back(compare(sim, ref, alternative, chainage, grid));
     }
   }
   if (options.progress) options.progress->finish(sim);
-  if (monitor && monitor->steady()) {
+  if (monitor && monitor->steady() && !report.interrupted) {
     const SteadyStateMonitor::WindowMeans& means = monitor->last_window();
     writer.write_steady_means(means.water_depth_m, means.velocity_m_per_s, means.discharge_m3_per_s, means.start_s,
                               means.end_s);
@@ -557,6 +584,12 @@ RunReport run_scene(const Scene& scene, const RunOptions& options) {
   writer.close();
   for (const auto& path : {std::optional(paths.profile), paths.stations, paths.particles})
     if (path) stamp_run_status(*path, metadata.run_status);
+  // A finished run has nothing to go on with: its last periodic checkpoint would only repeat the run's end.
+  if (!report.failure && !report.interrupted) {
+    std::error_code ignored;
+    std::filesystem::remove(paths.checkpoint, ignored);
+    report.checkpoint.reset();
+  }
   if (node_envelope) {
     write_envelope_file(*paths.envelope, chainage, *node_envelope, stations,
                         station_envelope ? &*station_envelope : nullptr,

@@ -85,6 +85,11 @@ void SteadyStateMonitor::save(CheckpointWriter& checkpoint, const std::string& p
 }
 
 void SteadyStateMonitor::restore(const CheckpointReader& checkpoint, const std::string& prefix) {
+  const std::size_t points = depth_sum_.size();
+  if (checkpoint.array(prefix + "depth_sum").size() != points)
+    throw CheckpointError("checkpoint '" + checkpoint.path().string() + "': its steady-state windows have " +
+                          std::to_string(checkpoint.array(prefix + "depth_sum").size()) +
+                          " grid points, this run's grid " + std::to_string(points));
   depth_sum_ = checkpoint.array(prefix + "depth_sum");
   discharge_sum_ = checkpoint.array(prefix + "discharge_sum");
   velocity_sum_ = checkpoint.array(prefix + "velocity_sum");
@@ -103,8 +108,9 @@ void SteadyStateMonitor::restore(const CheckpointReader& checkpoint, const std::
   steady_time_s_ = checkpoint.number(prefix + "steady_time_s");
   depth_residual_ = checkpoint.number(prefix + "depth_residual");
   discharge_residual_ = checkpoint.number(prefix + "discharge_residual");
-  if (depth_sum_.size() != wet_samples_.size())
-    throw CheckpointError("checkpoint '" + checkpoint.path().string() + "': the steady-state sums do not match");
+  for (const std::size_t size : {discharge_sum_.size(), velocity_sum_.size(), wet_samples_.size()})
+    if (size != points)
+      throw CheckpointError("checkpoint '" + checkpoint.path().string() + "': its steady-state sums are incomplete");
 }
 
 }  // namespace swesph

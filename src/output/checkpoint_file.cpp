@@ -1,7 +1,9 @@
 #include "output/checkpoint_file.hpp"
 
+#include <fcntl.h>
 #include <fmt/format.h>
 #include <netcdf.h>
+#include <unistd.h>
 
 #include <array>
 #include <system_error>
@@ -17,10 +19,22 @@ constexpr const char* kTextPrefix = "text:";  // global attributes holding text 
 
 }  // namespace
 
+namespace {
+
+// On the disk, not only in the page cache: after a power cut the renamed checkpoint is whole or the old one is there.
+void flush_to_disk(const std::filesystem::path& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd < 0) return;
+  ::fsync(fd);
+  ::close(fd);
+}
+
+}  // namespace
+
 void CheckpointWriter::write(const std::filesystem::path& path) const {
   std::filesystem::path partial = path;
   partial += ".partial";
-  {
+  try {
     NetcdfFile file = NetcdfFile::create(partial, NetcdfFile::CreateMode::Overwrite);
     file.put_attribute(global_attributes, kFormatAttribute, kFormat);
     std::vector<std::pair<VariableId, const std::vector<double>*>> arrays;
@@ -47,12 +61,18 @@ void CheckpointWriter::write(const std::filesystem::path& path) const {
     for (const auto& [variable, number] : numbers) file.put_values(variable, std::span(&number, 1));
     for (const auto& [variable, integer] : integers) file.put_values(variable, std::span(&integer, 1));
     file.close();
+  } catch (const OutputError&) {
+    std::error_code ignored;
+    std::filesystem::remove(partial, ignored);  // the previous checkpoint stays as it was
+    throw;
   }
+  flush_to_disk(partial);
   std::error_code error;
   std::filesystem::rename(partial, path, error);
   if (error)
     throw OutputError(fmt::format("checkpoint '{}': cannot rename '{}' onto it: {}", path.string(), partial.string(),
                                   error.message()));
+  flush_to_disk(path.has_parent_path() ? path.parent_path() : std::filesystem::path("."));
 }
 
 CheckpointReader::CheckpointReader(const std::filesystem::path& path) : path_(path) {

@@ -155,6 +155,7 @@ TEST_F(Restart, StoppedDamBreakGoesOnBitForBit) {
   expect_same_files("a", "b", {""});
   swesph::testing::ReadOnlyNetcdfFile finished(file("b.nc"));
   EXPECT_EQ(finished.text_attribute(nullptr, "run_status"), "complete");
+  EXPECT_FALSE(std::filesystem::exists(file("b_checkpoint.nc"))) << "the finished run's checkpoint is left";
 }
 
 // The pollutant spill: open ends at both sides, a constituent with decay and dispersion, stations, the envelope and
@@ -175,22 +176,50 @@ TEST_F(Restart, SpillThroughOpenEndsGoesOnBitForBitInEveryFile) {
             std::string::npos);
 }
 
-// A run that went on past its last periodic checkpoint (here: to the end, as a run killed later would have) and
-// restarts from it writes the records after it again, identically: suspended sediment with its bed store, and
-// odeint's reactions.
-TEST_F(Restart, FromAPeriodicCheckpointRewritesTheRecordsAfterIt) {
-  const std::string run = "run " + shipped("sediment_flume") +
-                          " --quiet --set scene.duration=300 --set output.checkpoint_interval=100 --set "
-                          "transport.reactions='\"odeint\"' -o ";
-  ASSERT_EQ(run_swesph(run + quoted(file("a.nc"))).exit_code, 0);
-  ASSERT_EQ(run_swesph(run + quoted(file("b.nc"))).exit_code, 0);
+// A run killed (SIGKILL: no chance to write anything) after its first periodic checkpoint, having written records
+// after it, restarts from that checkpoint and writes those records again, identically: suspended sediment with its
+// bed store, and odeint's reactions.
+TEST_F(Restart, KilledAfterAPeriodicCheckpointGoesOnBitForBit) {
+  const std::vector<std::string> settings{"--quiet",
+                                          "--set",
+                                          "scene.duration=300",
+                                          "--set",
+                                          "output.checkpoint_interval=100",
+                                          "--set",
+                                          "transport.reactions=\"odeint\""};
+  std::string run = "run " + shipped("sediment_flume");
+  for (const std::string& s : settings) run += " " + swesph::testing::quoted(s);
+  ASSERT_EQ(run_swesph(run + " -o " + quoted(file("a.nc"))).exit_code, 0);
+  EXPECT_FALSE(std::filesystem::exists(file("a_checkpoint.nc"))) << "a finished run keeps no checkpoint";
+
+  setenv("HDF5_USE_FILE_LOCKING", "FALSE", 1);
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    std::vector<std::string> arguments{SWESPH_BINARY, "run", std::string(SWESPH_CASES_DIR) + "/sediment_flume.toml"};
+    arguments.insert(arguments.end(), settings.begin(), settings.end());
+    arguments.insert(arguments.end(), {"-o", file("b.nc").string()});
+    std::vector<char*> argv;
+    for (std::string& a : arguments) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(SWESPH_BINARY, argv.data());
+    _exit(127);
+  }
+  // Killed once the first checkpoint is there and a record has followed it (records every 30 s, checkpoints
+  // every 100 s: the record at 120 s).
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (!(std::filesystem::exists(file("b_checkpoint.nc")) && swesph::testing::records_in(file("b.nc")) >= 6) &&
+         std::chrono::steady_clock::now() < give_up)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_EQ(kill(child, SIGKILL), 0);
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run ended before it was killed";
   swesph::testing::ReadOnlyNetcdfFile checkpoint(file("b_checkpoint.nc"));
-  const double checkpoint_time = checkpoint.values<double>("time_s", 1)[0];
+  EXPECT_LT(checkpoint.values<double>("time_s", 1)[0], 120.0);  // records were written after it
   checkpoint.close();
-  EXPECT_GE(checkpoint_time, 200.0);  // the last one before the end (none is written at the end)
-  EXPECT_LT(checkpoint_time, 300.0);
   const CommandOutcome resumed =
-      run_swesph(run + quoted(file("b.nc")) + " --restart " + quoted(file("b_checkpoint.nc")));
+      run_swesph(run + " -o " + quoted(file("b.nc")) + " --restart " + quoted(file("b_checkpoint.nc")));
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
   expect_same_files("a", "b", {"", "_stations"});
 }
@@ -238,6 +267,7 @@ TEST_F(Restart, RefusesAnotherCaseOtherOverridesOrOtherFiles) {
   const std::string run = "run " + shipped("dam_break_wet_0.1") + " --quiet -o " + quoted(file("b.nc"));
   ASSERT_EQ(run_swesph(run + " --stop-at 1").exit_code, 0);
   const std::string checkpoint = " --restart " + quoted(file("b_checkpoint.nc"));
+  const std::string before = text_of(file("b.nc")), checkpoint_before = text_of(file("b_checkpoint.nc"));
   struct Refusal {
     std::string arguments, message;
   };
@@ -255,8 +285,10 @@ TEST_F(Restart, RefusesAnotherCaseOtherOverridesOrOtherFiles) {
     EXPECT_EQ(outcome.exit_code, 2) << outcome.output;
     EXPECT_NE(outcome.output.find(refusal.message), std::string::npos) << outcome.output;
   }
-  // Nothing refused wrote anything: the stopped run's files are as they were, and it still goes on.
+  // Nothing refused wrote anything: the stopped run's files are as they were, byte for byte, and it still goes on.
   EXPECT_FALSE(std::filesystem::exists(file("other.nc")));
+  EXPECT_TRUE(text_of(file("b.nc")) == before);
+  EXPECT_TRUE(text_of(file("b_checkpoint.nc")) == checkpoint_before);
   EXPECT_EQ(run_swesph(run + checkpoint).exit_code, 0);
 }
 
@@ -266,9 +298,10 @@ TEST_F(Restart, RefusesAnotherCaseOtherOverridesOrOtherFiles) {
 TEST_F(Restart, ARunOutOfRoomStopsWholeAndGoesOnOnceThereIsRoom) {
   const std::string interval = "output.interval=0.1";
   ASSERT_EQ(run_swesph("run --quiet --set " + interval + " -o " + quoted(file("a.nc"))).exit_code, 0);
-  // The whole run writes about 9 MB; 2.5 MB holds the header and a few records.
+  // The whole run writes about 9 MB; 4 MB holds the header and a few records with room to spare for four more
+  // (reckoned uncompressed) and a checkpoint.
   const int code =
-      run_with_file_size_limit({"--quiet", "--set", interval, "-o", file("b.nc").string()}, 2500 * 1024, file("b.log"));
+      run_with_file_size_limit({"--quiet", "--set", interval, "-o", file("b.nc").string()}, 4000 * 1024, file("b.log"));
   const std::string message = text_of(file("b.log"));
   EXPECT_EQ(code, 2) << message;
   EXPECT_NE(message.find("file size limit (ulimit -f"), std::string::npos) << message;

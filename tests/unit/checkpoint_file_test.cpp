@@ -55,6 +55,14 @@ TEST_F(CheckpointFile, ANewCheckpointReplacesTheOldWhole) {
   const CheckpointReader reader(path);
   EXPECT_EQ(reader.number("time_s"), 2.0);
   EXPECT_FALSE(reader.has("only_in_the_first"));
+
+  // A write that fails (netCDF refuses a name with '/') leaves the last checkpoint whole and no partial file.
+  CheckpointWriter failing;
+  failing.put("time_s", 3.0);
+  failing.put("not/a/name", 1.0);
+  EXPECT_THROW(failing.write(path), OutputError);
+  EXPECT_FALSE(std::filesystem::exists(output_dir_ / "run_checkpoint.nc.partial"));
+  EXPECT_EQ(CheckpointReader(path).number("time_s"), 2.0);
 }
 
 TEST_F(CheckpointFile, RefusesAFileThatIsNoCheckpointAndNamesAMissingEntry) {
