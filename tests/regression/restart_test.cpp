@@ -161,6 +161,9 @@ TEST_F(Restart, StoppedDamBreakGoesOnBitForBit) {
 // The pollutant spill: open ends at both sides, a constituent with decay and dispersion, stations, the envelope and
 // the particle trajectories, stopped between records and restarted.
 TEST_F(Restart, SpillThroughOpenEndsGoesOnBitForBitInEveryFile) {
+#ifndef SWESPH_BINARY_HAS_TRANSPORT
+  GTEST_SKIP() << "the case needs the transport module (built with -DSWESPH_WITH_TRANSPORT=OFF)";
+#endif
   const std::string run = "run " + shipped("pollutant_spill") +
                           " --quiet --set scene.duration=900 --set output.particle_interval=60 --set "
                           "envelope.interval=30 -o ";
@@ -180,6 +183,9 @@ TEST_F(Restart, SpillThroughOpenEndsGoesOnBitForBitInEveryFile) {
 // after it, restarts from that checkpoint and writes those records again, identically: suspended sediment with its
 // bed store, and odeint's reactions.
 TEST_F(Restart, KilledAfterAPeriodicCheckpointGoesOnBitForBit) {
+#ifndef SWESPH_BINARY_HAS_TRANSPORT
+  GTEST_SKIP() << "the case needs the transport module (built with -DSWESPH_WITH_TRANSPORT=OFF)";
+#endif
   const std::vector<std::string> settings{"--quiet",
                                           "--set",
                                           "scene.duration=300",
