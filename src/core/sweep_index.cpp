@@ -6,10 +6,10 @@
 #include <array>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <optional>
 
+#include "core/sweep_emit.hpp"
 #include "core/value_list.hpp"
 #include "output/netcdf_file.hpp"
 #include "output/output_metadata.hpp"
@@ -53,15 +53,7 @@ void write_sweep_index_csv(const std::filesystem::path& path, const SweepPlan& p
     text += fmt::format(",{},{},{}\n", csv_field(file_name(m)), o.ran ? fmt::format("{}", o.exit_status) : "",
                         o.ran ? fmt::format("{:.3f}", o.wall_time_s) : "");
   }
-  // Through a temporary file renamed into place: an interrupted write leaves no half index.
-  const std::filesystem::path partial = path.string() + ".partial";
-  {
-    std::ofstream out(partial, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.close();
-    if (!out) throw OutputError(fmt::format("{}: cannot write", partial.string()));
-  }
-  std::filesystem::rename(partial, path);
+  write_text_file(path, text);  // renamed into place: an interrupted write leaves no half index
 }
 
 void write_sweep_index_netcdf(const std::filesystem::path& path, const SweepPlan& plan,
