@@ -13,6 +13,21 @@ option(SWESPH_BUILD_TESTS "Build the test suite" ON)
 option(SWESPH_WITH_TRANSPORT "Build the transport module (modules/transport): pollutants and suspended sediment" ON)
 option(SWESPH_FUZZ "Build the case-parser fuzz target (clang, libFuzzer; tools/fuzz_case_parser.sh)" OFF)
 option(SWESPH_OPENMP "Share the particle loops among threads (OpenMP); results do not depend on the thread count" ON)
+option(SWESPH_NATIVE "Compile for this machine's vector units (-march=native): the pair sums run 8 particles at a time
+  with AVX-512; the answers are the same to the bit either way" ON)
+
+# The pair sums are written so the compiler can run them in vector lanes (physics/momentum_equation.cpp): their
+# selects need -fno-trapping-math (nothing here traps on floating-point exceptions), and with fused multiply-adds
+# barred every build, native or not, rounds the same operations the same way.
+add_compile_options(-fno-trapping-math -ffp-contract=off)
+set(SWESPH_VECTOR_OPTIONS "")
+if(SWESPH_NATIVE)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag("-march=native -mprefer-vector-width=512" SWESPH_HAS_MARCH_NATIVE)
+  if(SWESPH_HAS_MARCH_NATIVE)
+    set(SWESPH_VECTOR_OPTIONS -march=native -mprefer-vector-width=512)  # src/CMakeLists.txt: the pair sums' files
+  endif()
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(netCDF REQUIRED CONFIG)

@@ -17,10 +17,11 @@ class MonaghanViscosity {
   // Pi_ij (m/s^2 per unit of V_j Wbar') for one pair; 0 for a receding pair.
   double pair_term(double separation_m, double velocity_difference_m_per_s, double mean_smoothing_length_m,
                    double mean_wave_speed_m_per_s, double mean_area) const {
-    if (velocity_difference_m_per_s * separation_m >= 0.0) return 0.0;
+    // Evaluated for every pair and then selected, without a branch: the momentum loop runs pairs in vector lanes.
     const double mu = mean_smoothing_length_m * velocity_difference_m_per_s * separation_m /
                       (separation_m * separation_m + 0.01 * mean_smoothing_length_m * mean_smoothing_length_m);
-    return (-alpha_ * mean_wave_speed_m_per_s * mu + beta_ * mu * mu) / mean_area;
+    const double pi = (-alpha_ * mean_wave_speed_m_per_s * mu + beta_ * mu * mu) / mean_area;
+    return velocity_difference_m_per_s * separation_m < 0.0 ? pi : 0.0;
   }
 
  private:

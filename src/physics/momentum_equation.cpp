@@ -1,5 +1,7 @@
 #include "physics/momentum_equation.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <type_traits>
 
@@ -38,7 +40,7 @@ void accelerations(K kernel, ParticleSet& p, const NeighbourCloud& c, const Cros
       (!Rectangle && kForm == SurfaceGradient::SurfaceDatum) || kForm == SurfaceGradient::Difference;
   for (auto* column : {&pressure_factor, &wave_speed, &inverse_length, &spacing}) column->resize(n);
   if constexpr (kReadsSurface) surface.resize(n);
-  // Per-particle gathers: every result is the same for any number of threads.
+    // Per-particle gathers: every result is the same for any number of threads.
 #pragma omp parallel for schedule(dynamic, kParticleChunk) if (n > kParallelFrom)
   for (std::size_t j = 0; j < n; ++j) {
     const double area = c.wetted_area[j];
@@ -55,61 +57,104 @@ void accelerations(K kernel, ParticleSet& p, const NeighbourCloud& c, const Cros
   const MonaghanViscosity viscosity_model(terms.viscosity.value_or(ViscositySpec{}));
   const bool prismatic = section.prismatic();
 
-#pragma omp parallel for schedule(dynamic, kParticleChunk) if (c.real_count > kParallelFrom)
-  for (std::size_t k = 0; k < c.real_count; ++k) {
-    const std::size_t i = c.first_real + k;
-    const double xi = c.position_m[i], smoothing_length_i = c.smoothing_length_m[i], ui = c.velocity_m_per_s[i];
-    const double zi = c.bed_elevation_m[i];
-    // Only the rectangle's surface-datum masses read i's width (one value: the section is prismatic).
-    const double width_i =
-        Rectangle && kForm == SurfaceGradient::SurfaceDatum ? section.top_width_m(c.depth_m[i], xi) : 0.0;
-    double pressure = 0.0, slope_sum = 0.0, slope_norm = 0.0, viscosity = 0.0;
-    for (std::size_t j = ranges[k].begin; j < ranges[k].end; ++j) {
-      if (j == i) continue;
-      const double r = xi - c.position_m[j];
-      // Zero outside the supports. A pair beyond both adds exact zeros: cheaper than a branch on it, which a lattice
-      // (next neighbours near q = 2) would mispredict at random.
-      const double grad_i = kernel.gradient(r, inverse_length[i]);
-      const double grad_j = kernel.gradient(r, inverse_length[j]);
-      const double vj = c.volume[j];
-      switch (kForm) {
-        case SurfaceGradient::SurfaceDatum: {
-          if constexpr (Rectangle) {
-            const double mass = surface_datum_mass(vj, spacing[j], width_i, c.bed_elevation_m[j], zi);
-            pressure += mass * (pressure_factor[i] * grad_i + pressure_factor[j] * grad_j);
-          } else if (prismatic && c.bed_elevation_m[j] == zi) {  // the plain pair: exactly momentum-conserving
-            pressure += vj * (pressure_factor[i] * grad_i + pressure_factor[j] * grad_j);
-          } else {  // j's column over i's bed, in i's section: its area, mass and pressure there
-            const double column = surface[j] - zi;
-            if (column > 0.0) {
-              const double area_ij = section.area_m2(column, xi);
-              pressure +=
-                  spacing[j] * (area_ij * pressure_factor[i] * grad_i +
-                                g * section.hydrostatic_thrust_m3(column, xi) / (c.grad_h_omega[j] * area_ij) * grad_j);
-            }
+  // The sections other than the rectangle ask the section for each pair over a step of the bed: one particle at a
+  // time. The others are summed a block of particles at a time, for each offset j - i in turn: the loop over the
+  // block's particles reads consecutive entries, so the compiler runs it in vector registers. Each particle still
+  // adds its pairs in ascending j, with exact zeros beyond its range: the same bits as a loop over its own range.
+  constexpr bool kBlockwise = Rectangle || kForm != SurfaceGradient::SurfaceDatum;
+  constexpr std::size_t kBlock = kBlockwise ? 64 : 1;
+  // What the block's particles hold for their pair sums, a column per field (vector loads), and their sums.
+  struct Lanes {
+    std::array<double, kBlock> x, smoothing_length, velocity, bed, width, pressure_factor, inverse_length, wave_speed,
+        area, surface;
+  };
+  struct Sums {
+    std::array<double, kBlock> pressure{}, slope_sum{}, slope_norm{}, viscosity{};
+  };
+  // Pair (i, j)'s terms, added to the sums of i, lane b. Zero outside both supports (the kernel gradients vanish),
+  // and zero for j = i (a zero gradient at r = 0): a loop over a range wider than the supports adds exact zeros. A
+  // branch on the support would cost more: a lattice puts neighbours at q = 1 and 2, where it mispredicts at random.
+  const auto add_pair = [&](const Lanes& i, std::size_t b, std::size_t j, Sums& sums) {
+    const double r = i.x[b] - c.position_m[j];
+    const double grad_i = kernel.gradient(r, i.inverse_length[b]);
+    const double grad_j = kernel.gradient(r, inverse_length[j]);
+    const double vj = c.volume[j];
+    switch (kForm) {
+      case SurfaceGradient::SurfaceDatum: {
+        if constexpr (Rectangle) {
+          const double mass = surface_datum_mass(vj, spacing[j], i.width[b], c.bed_elevation_m[j], i.bed[b]);
+          sums.pressure[b] += mass * (i.pressure_factor[b] * grad_i + pressure_factor[j] * grad_j);
+        } else if (prismatic && c.bed_elevation_m[j] == i.bed[b]) {  // the plain pair: exactly momentum-conserving
+          sums.pressure[b] += vj * (i.pressure_factor[b] * grad_i + pressure_factor[j] * grad_j);
+        } else {  // j's column over i's bed, in i's section: its area, mass and pressure there
+          const double column = surface[j] - i.bed[b];
+          if (column > 0.0) {
+            const double area_ij = section.area_m2(column, i.x[b]);
+            sums.pressure[b] += spacing[j] * (area_ij * i.pressure_factor[b] * grad_i +
+                                              g * section.hydrostatic_thrust_m3(column, i.x[b]) /
+                                                  (c.grad_h_omega[j] * area_ij) * grad_j);
           }
-          break;
         }
-        case SurfaceGradient::BedGradient:
-          pressure += vj * (pressure_factor[i] * grad_i + pressure_factor[j] * grad_j);
-          slope_sum += spacing[j] * (c.bed_elevation_m[j] - zi) * grad_i;
-          slope_norm += spacing[j] * (c.position_m[j] - xi) * grad_i;
-          break;
-        case SurfaceGradient::Difference:
-          slope_sum += spacing[j] * (surface[j] - surface[i]) * grad_i;
-          slope_norm += spacing[j] * (c.position_m[j] - xi) * grad_i;
-          break;
+        break;
       }
-      if constexpr (kViscous) {
-        const double pi_ij = viscosity_model.pair_term(
-            r, ui - c.velocity_m_per_s[j], 0.5 * (smoothing_length_i + c.smoothing_length_m[j]),
-            0.5 * (wave_speed[i] + wave_speed[j]), 0.5 * (c.wetted_area[i] + c.wetted_area[j]));
-        viscosity += vj * pi_ij * 0.5 * (grad_i + grad_j);
-      }
+      case SurfaceGradient::BedGradient:
+        sums.pressure[b] += vj * (i.pressure_factor[b] * grad_i + pressure_factor[j] * grad_j);
+        sums.slope_sum[b] += spacing[j] * (c.bed_elevation_m[j] - i.bed[b]) * grad_i;
+        sums.slope_norm[b] += spacing[j] * (c.position_m[j] - i.x[b]) * grad_i;
+        break;
+      case SurfaceGradient::Difference:
+        sums.slope_sum[b] += spacing[j] * (surface[j] - i.surface[b]) * grad_i;
+        sums.slope_norm[b] += spacing[j] * (c.position_m[j] - i.x[b]) * grad_i;
+        break;
     }
-    // bed_gradient: slope of z; difference: slope of eta; surface_datum: none (in the pressure sum).
-    const double slope = slope_norm != 0.0 ? slope_sum / slope_norm : 0.0;
-    p.acceleration_m_per_s2[static_cast<Eigen::Index>(k)] = -pressure - g * slope - viscosity;
+    if constexpr (kViscous) {
+      const double pi_ij = viscosity_model.pair_term(
+          r, i.velocity[b] - c.velocity_m_per_s[j], 0.5 * (i.smoothing_length[b] + c.smoothing_length_m[j]),
+          0.5 * (i.wave_speed[b] + wave_speed[j]), 0.5 * (i.area[b] + c.wetted_area[j]));
+      sums.viscosity[b] += vj * pi_ij * 0.5 * (grad_i + grad_j);
+    }
+  };
+  const std::size_t blocks = (c.real_count + kBlock - 1) / kBlock;
+  const auto entries = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule( \
+    dynamic, std::max <std::size_t>(1, kParticleChunk / kBlock)) if (c.real_count > kParallelFrom)
+  for (std::size_t block = 0; block < blocks; ++block) {
+    const std::size_t k0 = block * kBlock, count = std::min(kBlock, c.real_count - k0), i0 = c.first_real + k0;
+    Lanes lanes;
+    Sums sums;
+    std::ptrdiff_t lowest = 0, highest = 0;  // offsets j - i spanned by the block's ranges, [lowest, highest)
+    for (std::size_t b = 0; b < count; ++b) {
+      const std::size_t i = i0 + b;
+      lanes.x[b] = c.position_m[i];
+      lanes.smoothing_length[b] = c.smoothing_length_m[i];
+      lanes.velocity[b] = c.velocity_m_per_s[i];
+      lanes.bed[b] = c.bed_elevation_m[i];
+      // Only the rectangle's surface-datum masses read i's width (one value: the section is prismatic).
+      lanes.width[b] =
+          Rectangle && kForm == SurfaceGradient::SurfaceDatum ? section.top_width_m(c.depth_m[i], lanes.x[b]) : 0.0;
+      lanes.pressure_factor[b] = pressure_factor[i];
+      lanes.inverse_length[b] = inverse_length[i];
+      lanes.wave_speed[b] = wave_speed[i];
+      lanes.area[b] = c.wetted_area[i];
+      lanes.surface[b] = kReadsSurface ? surface[i] : 0.0;
+      const auto own = static_cast<std::ptrdiff_t>(i);
+      const IndexRange range = ranges[k0 + b];
+      lowest = b == 0 ? range.begin - own : std::min<std::ptrdiff_t>(lowest, range.begin - own);
+      highest = b == 0 ? range.end - own : std::max<std::ptrdiff_t>(highest, range.end - own);
+    }
+    for (std::ptrdiff_t offset = lowest; offset < highest; ++offset) {
+      // Lanes whose entry i + offset lies in the cloud (the others' ranges do not reach that far).
+      const std::ptrdiff_t first_entry = static_cast<std::ptrdiff_t>(i0) + offset;
+      const auto b0 = static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, -first_entry));
+      const auto b1 = static_cast<std::size_t>(
+          std::clamp<std::ptrdiff_t>(entries - first_entry, 0, static_cast<std::ptrdiff_t>(count)));
+      for (std::size_t b = b0; b < b1; ++b) add_pair(lanes, b, static_cast<std::size_t>(first_entry) + b, sums);
+    }
+    for (std::size_t b = 0; b < count; ++b) {
+      // bed_gradient: slope of z; difference: slope of eta; surface_datum: none (in the pressure sum).
+      const double slope = sums.slope_norm[b] != 0.0 ? sums.slope_sum[b] / sums.slope_norm[b] : 0.0;
+      p.acceleration_m_per_s2[static_cast<Eigen::Index>(k0 + b)] = -sums.pressure[b] - g * slope - sums.viscosity[b];
+    }
   }
 }
 
