@@ -7,6 +7,7 @@
 
 #include "physics/artificial_viscosity.hpp"
 #include "physics/neighbour_search.hpp"
+#include "physics/pair_block.hpp"
 #include "physics/wetted_area_summation.hpp"
 
 namespace swesph {
@@ -57,12 +58,13 @@ void accelerations(K kernel, ParticleSet& p, const NeighbourCloud& c, const Cros
   const MonaghanViscosity viscosity_model(terms.viscosity.value_or(ViscositySpec{}));
   const bool prismatic = section.prismatic();
 
-  // The sections other than the rectangle ask the section for each pair over a step of the bed: one particle at a
-  // time. The others are summed a block of particles at a time, for each offset j - i in turn: the loop over the
-  // block's particles reads consecutive entries, so the compiler runs it in vector registers. Each particle still
-  // adds its pairs in ascending j, with exact zeros beyond its range: the same bits as a loop over its own range.
+  // The pairs are summed a block of particles at a time, for each offset j - i in turn (physics/pair_block.hpp),
+  // except in sections other than the rectangle, which ask the section for each pair over a step of the bed: one
+  // particle at a time. Each particle still adds its pairs in ascending j, with exact zeros beyond its range: the
+  // same bits as a loop over its own range.
   constexpr bool kBlockwise = Rectangle || kForm != SurfaceGradient::SurfaceDatum;
-  constexpr std::size_t kBlock = kBlockwise ? 64 : 1;
+  constexpr std::size_t kBlock = kBlockwise ? kPairBlock : 1;  // physics/pair_block.hpp
+  constexpr int kBlocksPerChunk = std::max<int>(1, kParticleChunk / static_cast<int>(kBlock));
   // What the block's particles hold for their pair sums, a column per field (vector loads), and their sums.
   struct Lanes {
     std::array<double, kBlock> x, smoothing_length, velocity, bed, width, pressure_factor, inverse_length, wave_speed,
@@ -116,8 +118,7 @@ void accelerations(K kernel, ParticleSet& p, const NeighbourCloud& c, const Cros
   };
   const std::size_t blocks = (c.real_count + kBlock - 1) / kBlock;
   const auto entries = static_cast<std::ptrdiff_t>(n);
-#pragma omp parallel for schedule( \
-    dynamic, std::max <std::size_t>(1, kParticleChunk / kBlock)) if (c.real_count > kParallelFrom)
+#pragma omp parallel for schedule(dynamic, kBlocksPerChunk) if (c.real_count > kParallelFrom)
   for (std::size_t block = 0; block < blocks; ++block) {
     const std::size_t k0 = block * kBlock, count = std::min(kBlock, c.real_count - k0), i0 = c.first_real + k0;
     Lanes lanes;

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "physics/neighbour_search.hpp"
+#include "physics/pair_block.hpp"
 
 namespace swesph {
 
@@ -14,8 +15,9 @@ namespace {
 // rectangle), or its section-datum mass (any other section). A template parameter, so the hot loop holds one.
 enum class Masses { Volume, SurfaceDatum, SectionDatum };
 
-// Particles whose first Newton iterate is summed together (see summation_pass).
-constexpr std::size_t kBlock = 64;
+// Particles whose first Newton iterate is summed together (physics/pair_block.hpp).
+constexpr std::size_t kBlock = kPairBlock;
+constexpr int kBlocksPerChunk = std::max<int>(1, kParticleChunk / static_cast<int>(kBlock));
 
 // One pass of per-particle Newton solves with the neighbours' masses m_ij held fixed, over the
 // particles flagged in `active`. Flags in `changed` the particles whose area moved by more than the
@@ -63,7 +65,7 @@ void summation_pass(K kernel, ParticleSet& p, const NeighbourCloud& cloud, const
   // number of threads.
   const auto count = static_cast<std::ptrdiff_t>(p.size());
   const auto blocks = (count + static_cast<std::ptrdiff_t>(kBlock) - 1) / static_cast<std::ptrdiff_t>(kBlock);
-#pragma omp parallel for schedule(dynamic, kParticleChunk / kBlock) \
+#pragma omp parallel for schedule(dynamic, kBlocksPerChunk) \
     reduction(+ : newton_iterations, capped_particles, unconverged) if (p.size() > kParallelFrom)
   for (std::ptrdiff_t block = 0; block < blocks; ++block) {
     const std::size_t k0 = static_cast<std::size_t>(block) * kBlock;
