@@ -1,10 +1,16 @@
 #include "physics/neighbour_search.hpp"
 
 #include <algorithm>
+#include <array>
 
 #include "physics/kernel.hpp"
+#include "physics/pair_block.hpp"
 
 namespace swesph {
+
+namespace {
+constexpr int kBlocksPerChunk = std::max<int>(1, kParticleChunk / static_cast<int>(kPairBlock));
+}  // namespace
 
 std::vector<IndexRange> interaction_ranges(std::span<const double> x, std::span<const double> l, std::size_t first,
                                            std::size_t count) {
@@ -24,11 +30,45 @@ void interaction_ranges(std::span<const double> x, std::span<const double> l, st
   std::vector<IndexRange>& own = own_scratch;
   own.resize(n);
   double longest = 0.0;  // the longest smoothing length: no support reaches farther than twice it
-  // Each entry's walk starts at the entry itself, so the ranges are the same for any number of threads.
-#pragma omp parallel for schedule(dynamic, kParticleChunk) reduction(max : longest) if (n > kParallelFromLightLoops)
-  for (std::size_t j = 0; j < n; ++j) {
-    own[j] = range_within(x, x[j], Kernel::support_factor * l[j], IndexRange::at(j));
-    longest = std::max(longest, l[j]);
+  // Sorted positions put the entries within an entry's support next to it, so its range is counted, not walked:
+  // end_j = j + 1 + #{d >= 1 : x_{j+d} - x_j < 2 l_j}, begin_j = j - #{d >= 1 : x_j - x_{j-d} < 2 l_j}. Counted
+  // offset by offset for a block of entries together, until an offset reaches none of them: no branch per entry, so
+  // the loop runs in vector lanes (pair_block.hpp). The ranges are exact, the same as a walk gives, for any number
+  // of threads.
+  const std::size_t blocks = (n + kPairBlock - 1) / kPairBlock;
+  const auto signed_n = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(dynamic, kBlocksPerChunk) reduction(max : longest) if (n > kParallelFromLightLoops)
+  for (std::size_t block = 0; block < blocks; ++block) {
+    const std::size_t j0 = block * kPairBlock, in_block = std::min(kPairBlock, n - j0);
+    std::array<double, kPairBlock> radius;
+    std::array<EntryIndex, kPairBlock> below{}, above{};
+    for (std::size_t b = 0; b < in_block; ++b) {
+      radius[b] = Kernel::support_factor * l[j0 + b];
+      longest = std::max(longest, l[j0 + b]);
+    }
+    for (std::ptrdiff_t d = 1;; ++d) {  // up: lanes whose entry j + d lies in the cloud
+      const auto lanes = static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(
+          signed_n - d - static_cast<std::ptrdiff_t>(j0), 0, static_cast<std::ptrdiff_t>(in_block)));
+      EntryIndex reached = 0;
+      for (std::size_t b = 0; b < lanes; ++b) {
+        const EntryIndex inside = x[j0 + b + static_cast<std::size_t>(d)] - x[j0 + b] < radius[b];
+        above[b] += inside;
+        reached |= inside;
+      }
+      if (!reached) break;
+    }
+    for (std::ptrdiff_t d = 1;; ++d) {  // down: lanes whose entry j - d lies in the cloud
+      const auto lowest_lane = static_cast<std::size_t>(
+          std::clamp<std::ptrdiff_t>(d - static_cast<std::ptrdiff_t>(j0), 0, static_cast<std::ptrdiff_t>(in_block)));
+      EntryIndex reached = 0;
+      for (std::size_t b = lowest_lane; b < in_block; ++b) {
+        const EntryIndex inside = x[j0 + b] - x[j0 + b - static_cast<std::size_t>(d)] < radius[b];
+        below[b] += inside;
+        reached |= inside;
+      }
+      if (!reached) break;
+    }
+    for (std::size_t b = 0; b < in_block; ++b) own[j0 + b] = IndexRange::of(j0 + b - below[b], j0 + b + 1 + above[b]);
   }
   // Entry i lies in own[j] for j in [first j with own[j].end > i, last j with own[j].begin <= i]. Prefix maxima
   // of end and suffix minima of begin are monotone, so two pointers find both bounds: one walking up for the

@@ -19,6 +19,18 @@ enum class Masses { Volume, SurfaceDatum, SectionDatum };
 constexpr std::size_t kBlock = kPairBlock;
 constexpr int kBlocksPerChunk = std::max<int>(1, kParticleChunk / static_cast<int>(kBlock));
 
+// One Newton step on F(A) = A - sum_j m_ij W(x_ij, C/A) from the area A at smoothing length l, given the sums at
+// that iterate: Omega = 1 + (l/A) sum_j m_ij dW/dl, A' = A - (A - sum)/Omega, kept within [A/2, 2A] (and Omega
+// replaced by 1 where it misbehaves far from the root). Quadratic convergence: a step of relative size delta leaves
+// an error ~ delta^2, so a step below sqrt(tolerance) (accept_step) ends the iteration without one more sum.
+inline void newton_step(double area, double smoothing_length, double sum, double sum_dl, double accept_step,
+                        double& next_area, double& omega, char& converged) {
+  omega = 1.0 + (smoothing_length / area) * sum_dl;
+  const double next = std::clamp(area - (area - sum) / (omega > 0.1 ? omega : 1.0), 0.5 * area, 2.0 * area);
+  converged = std::abs(next - area) < accept_step * area;
+  next_area = next;
+}
+
 // One pass of per-particle Newton solves with the neighbours' masses m_ij held fixed, over the
 // particles flagged in `active`. Flags in `changed` the particles whose area moved by more than the
 // tolerance.
@@ -44,8 +56,6 @@ void summation_pass(K kernel, ParticleSet& p, const NeighbourCloud& cloud, const
   }
   const std::vector<double>& lengths = length_j;
   const std::vector<double>& surfaces = surface_j;
-  // Quadratic convergence: a Newton step of relative size delta leaves an error ~ delta^2, so a step
-  // below sqrt(tolerance) is accepted without one more evaluation of the sums.
   const double accept_step = std::sqrt(settings.relative_tolerance);
   // m_ij W and m_ij dW/dl of neighbour j for particle i (its position, bed and width; 1/l at this iterate).
   const auto add_pair = [&](std::size_t j, double xi, double zi, double width, double inverse_length, double& sum,
@@ -70,86 +80,105 @@ void summation_pass(K kernel, ParticleSet& p, const NeighbourCloud& cloud, const
   for (std::ptrdiff_t block = 0; block < blocks; ++block) {
     const std::size_t k0 = static_cast<std::size_t>(block) * kBlock;
     const std::size_t lanes = std::min<std::size_t>(kBlock, p.size() - k0);
-    // The block's first iterate, evaluated lane by lane for each offset j - i in turn (below): the lanes' loop
-    // reads consecutive entries, so the compiler runs it in vector registers. Each lane adds its neighbours in
-    // ascending order as a loop over its own range would, with exact zeros beyond its support: the same bits.
-    struct Lane {
-      double x, bed, width, area, smoothing_length, inverse_length, length_cap, sum, sum_dl;
-      IndexRange range;
-    };
-    std::array<double, kBlock> xs{}, beds{}, widths{}, inverse_lengths{}, sums{}, sums_dl{};
-    std::array<Lane, kBlock> lane{};
+    // The block's first iterate is summed for all its particles together, offset by offset (pair_block.hpp), and
+    // its Newton step taken for all of them together too: those loops, free of branches, run in vector lanes and
+    // read a column per field. The few particles that need a second iterate take it one at a time. The arithmetic
+    // is the same either way, so are the bits.
+    std::array<double, kBlock> xs, beds, widths{}, length_caps, areas, smoothing_lengths, inverse_lengths, sums{},
+        sums_dl{}, next_areas, omegas;
+    std::array<char, kBlock> capped, converged;
+    std::array<IndexRange, kBlock> ranges;
     const std::size_t i0 = cloud.first_real + k0;
-    std::ptrdiff_t lowest = 0, highest = 0;  // offsets j - i spanned by the lanes' ranges, [lowest, highest)
+    for (std::size_t b = 0; b < lanes; ++b) {  // every lane, active or not: no branch
+      const auto i = static_cast<Eigen::Index>(k0 + b);
+      xs[b] = p.position_m[i];
+      beds[b] = p.bed_elevation_m[i];
+      length_caps[b] = settings.max_smoothing_growth * reference_length[i];
+      areas[b] = p.wetted_area[i] > 0.0 ? p.wetted_area[i] : p.smoothing_constant[i] / reference_length[i];
+      smoothing_lengths[b] = std::min(p.smoothing_constant[i] / areas[b], length_caps[b]);
+      inverse_lengths[b] = 1.0 / smoothing_lengths[b];
+    }
+    if constexpr (kMasses == Masses::SurfaceDatum)
+      for (std::size_t b = 0; b < lanes; ++b)
+        widths[b] = section.top_width_m(p.depth_m[static_cast<Eigen::Index>(k0 + b)], xs[b]);
+    std::ptrdiff_t lowest = 0, highest = 0;  // offsets j - i spanned by the active lanes' ranges, [lowest, highest)
     IndexRange hint = IndexRange::at(i0);
-    bool any_active = false;
+    std::size_t active_lanes = 0;
     for (std::size_t b = 0; b < lanes; ++b) {
-      const std::size_t k = k0 + b;
-      changed[k] = 0;
-      if (!active[k]) continue;
-      const auto i = static_cast<Eigen::Index>(k);
-      Lane& l = lane[b];
-      l.x = xs[b] = p.position_m[i];
-      l.bed = beds[b] = p.bed_elevation_m[i];
-      l.width = widths[b] = kMasses == Masses::SurfaceDatum ? section.top_width_m(p.depth_m[i], l.x) : 0.0;
-      l.length_cap = settings.max_smoothing_growth * reference_length[i];
-      l.area = p.wetted_area[i] > 0.0 ? p.wetted_area[i] : p.smoothing_constant[i] / reference_length[i];
-      l.smoothing_length = std::min(p.smoothing_constant[i] / l.area, l.length_cap);
-      l.inverse_length = inverse_lengths[b] = 1.0 / l.smoothing_length;
-      hint = l.range = range_within(x, l.x, kernel_support_factor * l.smoothing_length, hint);
+      changed[k0 + b] = 0;
+      if (!active[k0 + b]) continue;
+      hint = ranges[b] = range_within(x, xs[b], kernel_support_factor * smoothing_lengths[b], hint);
       const auto own = static_cast<std::ptrdiff_t>(i0 + b);
-      lowest = any_active ? std::min(lowest, l.range.begin - own) : l.range.begin - own;
-      highest = any_active ? std::max(highest, l.range.end - own) : l.range.end - own;
-      any_active = true;
+      lowest = active_lanes > 0 ? std::min(lowest, ranges[b].begin - own) : ranges[b].begin - own;
+      highest = active_lanes > 0 ? std::max(highest, ranges[b].end - own) : ranges[b].end - own;
+      ++active_lanes;
     }
-    if (!any_active) continue;
-    const auto entries = static_cast<std::ptrdiff_t>(x.size());
-    for (std::ptrdiff_t offset = lowest; offset < highest; ++offset) {
-      // Lanes whose entry i + offset lies in the cloud (the others' ranges do not reach that far).
-      const std::ptrdiff_t first_entry = static_cast<std::ptrdiff_t>(i0) + offset;
-      const auto b0 = static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, -first_entry));
-      const auto b1 = static_cast<std::size_t>(
-          std::clamp<std::ptrdiff_t>(entries - first_entry, 0, static_cast<std::ptrdiff_t>(lanes)));
-      for (std::size_t b = b0; b < b1; ++b)
-        add_pair(static_cast<std::size_t>(first_entry) + b, xs[b], beds[b], widths[b], inverse_lengths[b], sums[b],
-                 sums_dl[b]);
+    if (active_lanes == 0) continue;
+    if (8 * active_lanes < lanes) {  // a later Jacobi pass with few particles left here: one at a time
+      for (std::size_t b = 0; b < lanes; ++b)
+        if (active[k0 + b])
+          for (std::size_t j = ranges[b].begin; j < ranges[b].end; ++j)
+            add_pair(j, xs[b], beds[b], widths[b], inverse_lengths[b], sums[b], sums_dl[b]);
+    } else {
+      const auto entries = static_cast<std::ptrdiff_t>(x.size());
+      for (std::ptrdiff_t offset = lowest; offset < highest; ++offset) {
+        // Lanes whose entry i + offset lies in the cloud (the others' ranges do not reach that far).
+        const std::ptrdiff_t first_entry = static_cast<std::ptrdiff_t>(i0) + offset;
+        const auto b0 = static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, -first_entry));
+        const auto b1 = static_cast<std::size_t>(
+            std::clamp<std::ptrdiff_t>(entries - first_entry, 0, static_cast<std::ptrdiff_t>(lanes)));
+        for (std::size_t b = b0; b < b1; ++b)
+          add_pair(static_cast<std::size_t>(first_entry) + b, xs[b], beds[b], widths[b], inverse_lengths[b], sums[b],
+                   sums_dl[b]);
+      }
+    }
+    for (std::size_t b = 0; b < lanes; ++b) {  // the first Newton step, every lane
+      capped[b] = smoothing_lengths[b] >= length_caps[b];
+      newton_step(areas[b], smoothing_lengths[b], sums[b], sums_dl[b], accept_step, next_areas[b], omegas[b],
+                  converged[b]);
     }
     for (std::size_t b = 0; b < lanes; ++b) {
       const std::size_t k = k0 + b;
       if (!active[k]) continue;
       const auto i = static_cast<Eigen::Index>(k);
-      Lane& l = lane[b];
-      const double previous_area = l.area;
-      double area = l.area, omega = 1.0, sum = sums[b], sum_dl = sums_dl[b], smoothing_length_m = l.smoothing_length;
-      bool converged = false;
-      for (int it = 0; it < settings.max_iterations && !converged; ++it) {
-        if (it > 0) {  // later iterates, for the few lanes that need them, one at a time
-          smoothing_length_m = std::min(p.smoothing_constant[i] / area, l.length_cap);
-          const double inverse_length = 1.0 / smoothing_length_m;
-          l.range = range_within(x, l.x, kernel_support_factor * smoothing_length_m, l.range);
-          sum = sum_dl = 0.0;
-          for (std::size_t j = l.range.begin; j < l.range.end; ++j)
-            add_pair(j, l.x, l.bed, l.width, inverse_length, sum, sum_dl);
+      const double previous_area = areas[b];
+      double area, omega;
+      bool done = true;
+      ++newton_iterations;
+      if (capped[b]) {  // capped: the area is the plain sum at the capped length
+        area = sums[b];
+        omega = 1.0;
+        ++capped_particles;
+      } else {
+        area = next_areas[b];
+        omega = omegas[b];
+        done = converged[b];
+        // Later iterates, for the few particles that need them, one at a time.
+        for (int it = 1; it < settings.max_iterations && !done; ++it) {
+          const double smoothing_length_m = std::min(p.smoothing_constant[i] / area, length_caps[b]);
+          ranges[b] = range_within(x, xs[b], kernel_support_factor * smoothing_length_m, ranges[b]);
+          double sum = 0.0, sum_dl = 0.0;
+          for (std::size_t j = ranges[b].begin; j < ranges[b].end; ++j)
+            add_pair(j, xs[b], beds[b], widths[b], 1.0 / smoothing_length_m, sum, sum_dl);
+          ++newton_iterations;
+          if (smoothing_length_m >= length_caps[b]) {
+            area = sum;
+            omega = 1.0;
+            ++capped_particles;
+            done = true;
+            break;
+          }
+          double next;
+          char step_converged;
+          newton_step(area, smoothing_length_m, sum, sum_dl, accept_step, next, omega, step_converged);
+          area = next;
+          done = step_converged;
         }
-        ++newton_iterations;
-        if (smoothing_length_m >= l.length_cap) {  // capped: the area is the plain sum at the capped length
-          area = sum;
-          omega = 1.0;
-          ++capped_particles;
-          converged = true;
-          break;
-        }
-        omega = 1.0 + (smoothing_length_m / area) * sum_dl;
-        // Newton step on F(A) = A - sum; keep the area positive if Omega misbehaves far from the root.
-        double next = area - (area - sum) / (omega > 0.1 ? omega : 1.0);
-        next = std::clamp(next, 0.5 * area, 2.0 * area);
-        converged = std::abs(next - area) < accept_step * area;
-        area = next;
       }
-      if (!converged) ++unconverged;
+      if (!done) ++unconverged;
       changed[k] = std::abs(area - previous_area) > settings.relative_tolerance * previous_area;
       p.wetted_area[i] = area;
-      p.smoothing_length_m[i] = std::min(p.smoothing_constant[i] / area, l.length_cap);
+      p.smoothing_length_m[i] = std::min(p.smoothing_constant[i] / area, length_caps[b]);
       p.grad_h_omega[i] = omega;
     }
   }
