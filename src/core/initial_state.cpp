@@ -46,6 +46,8 @@ ParticleSet place_particles(const Scene& scene, const CrossSection& section,
   const double length = scene.channel.length_m;
   const std::size_t n = static_cast<std::size_t>(scene.particles.count);
   const double exponent = spacing_exponent(scene.particles.spacing);
+  // A^exponent; equal volumes (exponent 1) skip pow, which cost a set-up of 100,000 particles a tenth of a second.
+  const auto density_of = [exponent](double area) { return exponent == 1.0 ? area : std::pow(area, exponent); };
   // Particle density ~ A^exponent: cumulative of A^exponent over the wet channel on a fine grid (linear
   // within cells); particle i sits where the cumulative reaches (i + 1/2)/n of the total.
   const std::size_t cells = std::max<std::size_t>(64 * n, 100000);
@@ -55,7 +57,7 @@ ParticleSet place_particles(const Scene& scene, const CrossSection& section,
   const auto increment = [&](std::size_t k) {  // A^exponent dx over cell k
     const double xm = (static_cast<double>(k) + 0.5) * cell;
     const double depth = target_depth(xm);
-    const double density = depth > 0.0 ? std::pow(section.area_m2(depth, xm), exponent) : 0.0;
+    const double density = depth > 0.0 ? density_of(section.area_m2(depth, xm)) : 0.0;
     return density * cell;
   };
   double total = 0.0, wet_begin = length, wet_end = 0.0;
@@ -91,7 +93,7 @@ ParticleSet place_particles(const Scene& scene, const CrossSection& section,
                              : (static_cast<double>(cell_end - 1) + fraction) * cell;
     const double area = section.area_m2(target_depth(x), x);
     // Local spacing (total/n) / A^exponent; the volume is the area times it (exactly total/n for equal volumes).
-    const double spacing = uniform ? uniform_spacing : total / static_cast<double>(n) / std::pow(area, exponent);
+    const double spacing = uniform ? uniform_spacing : total / static_cast<double>(n) / density_of(area);
     p.position_m[e] = x;
     p.volume[e] = exponent == 1.0 ? total / static_cast<double>(n) : area * spacing;
     p.bed_elevation_m[e] = bed(x);

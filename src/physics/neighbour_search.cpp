@@ -40,7 +40,7 @@ void interaction_ranges(std::span<const double> x, std::span<const double> l, st
 #pragma omp parallel for schedule(dynamic, kBlocksPerChunk) reduction(max : longest) if (n > kParallelFromLightLoops)
   for (std::size_t block = 0; block < blocks; ++block) {
     const std::size_t j0 = block * kPairBlock, in_block = std::min(kPairBlock, n - j0);
-    std::array<double, kPairBlock> radius;
+    std::array<double, kPairBlock> radius{};
     std::array<EntryIndex, kPairBlock> below{}, above{};
     for (std::size_t b = 0; b < in_block; ++b) {
       radius[b] = Kernel::support_factor * l[j0 + b];
