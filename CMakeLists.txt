@@ -17,9 +17,10 @@ option(SWESPH_NATIVE "Compile for this machine's vector units (-march=native): t
   with AVX-512; the answers are the same to the bit either way" ON)
 
 # The pair sums are written so the compiler can run them in vector lanes (physics/momentum_equation.cpp): their
-# selects need -fno-trapping-math (nothing here traps on floating-point exceptions), and with fused multiply-adds
+# selects need -fno-trapping-math (nothing here traps on floating-point exceptions), a square root in a lane needs
+# -fno-math-errno (nothing reads errno after arithmetic; the values are unchanged), and with fused multiply-adds
 # barred every build, native or not, rounds the same operations the same way.
-add_compile_options(-fno-trapping-math -ffp-contract=off)
+add_compile_options(-fno-trapping-math -fno-math-errno -ffp-contract=off)
 set(SWESPH_VECTOR_OPTIONS "")
 if(SWESPH_NATIVE)
   include(CheckCXXCompilerFlag)

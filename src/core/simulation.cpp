@@ -8,10 +8,12 @@
 
 #include "core/initial_state.hpp"
 #include "output/checkpoint_file.hpp"
+#include "physics/courant_limit.hpp"
 #include "physics/ghost_walls.hpp"
 #include "physics/momentum_equation.hpp"
 #include "physics/neighbour_search.hpp"
 #include "physics/parallel_loops.hpp"
+#include "physics/unphysical_state.hpp"
 
 namespace swesph {
 
@@ -161,34 +163,8 @@ void Simulation::compute_rates() {
                         MomentumTerms{scene_.gravity_m_per_s2, scene_.viscosity, scene_.numerics.surface_gradient});
 }
 
-double Simulation::crossing_time_s(Eigen::Index i) const {
-  const double speed =
-      std::sqrt(scene_.gravity_m_per_s2 * particles_.depth_m[i]) + std::abs(particles_.velocity_m_per_s[i]);
-  return particles_.smoothing_length_m[i] / speed;
-}
-
-Eigen::Index Simulation::time_step_limiting_particle() const {
-  // The first particle with the shortest crossing time, as a serial scan finds it, for any number of threads: each
-  // thread finds the first minimum of its share, and the shares combine by time, then by index.
-  const Eigen::Index count = particles_.depth_m.size();
-  struct Shortest {
-    double time_s = std::numeric_limits<double>::infinity();
-    Eigen::Index particle = 0;
-  };
-  return reduce_over_indices(
-             count, kParallelFromLightLoops, Shortest{},
-             [&](Eigen::Index i, Shortest& shortest) {
-               const double time_s = crossing_time_s(i);
-               if (time_s < shortest.time_s) shortest = {time_s, i};
-             },
-             [](const Shortest& a, const Shortest& b) {
-               return b.time_s < a.time_s || (b.time_s == a.time_s && b.particle < a.particle) ? b : a;
-             })
-      .particle;
-}
-
 double Simulation::stable_time_step_s() const {
-  return scene_.numerics.cfl * crossing_time_s(time_step_limiting_particle());
+  return scene_.numerics.cfl * shortest_crossing_time_s(particles_, scene_.gravity_m_per_s2);
 }
 
 void Simulation::step(double dt) {
@@ -284,57 +260,23 @@ void Simulation::remove_outflow() {
 
 void Simulation::check_state() const {
   const ParticleSet& p = particles_;
-  const double length = scene_.channel.length_m;
-  const bool left_wall = scene_.channel.left == BoundaryType::Wall;
-  const bool right_wall = scene_.channel.right == BoundaryType::Wall;
-  const auto fail = [&](Eigen::Index i, const std::string& what) {
-    throw InstabilityError(fmt::format(
-        "unstable at t = {:.6g} s, step {}: particle {} near x = {:.6g} m {} (depth {:.6g} m, velocity {:.6g} m/s, "
-        "smoothing length {:.3g} m); try a smaller numerics.cfl or more artificial viscosity",
-        time_s_, stats_.steps, i, p.position_m[i], what, p.depth_m[i], p.velocity_m_per_s[i], p.smoothing_length_m[i]));
-  };
-  // What is wrong with particle i, if anything (nullptr: nothing).
-  const auto problem = [&](Eigen::Index i) -> const char* {
-    if (!std::isfinite(p.position_m[i])) return "has a non-finite position";
-    if (!std::isfinite(p.velocity_m_per_s[i])) return "has a non-finite velocity";
-    if (!std::isfinite(p.depth_m[i])) return "has a non-finite depth";
-    if (!std::isfinite(p.acceleration_m_per_s2[i])) return "has a non-finite acceleration";
-    if (p.depth_m[i] <= 0.0) return "has a depth that is not positive";
-    // The ghosts mirror particles inside the channel; one outside a wall has gone through it.
-    if ((left_wall && p.position_m[i] < 0.0) || (right_wall && p.position_m[i] > length))
-      return "has passed through a wall";
-    return nullptr;
-  };
-  const Eigen::Index count = p.position_m.size();
-  // Nearly every step finds nothing: a first pass only counts the particles with a problem, the same tests without a
-  // branch per particle, and the scan that names the first runs only when there is one.
-  const Eigen::Index problems = reduce_over_indices(
-      count, kParallelFromLightLoops, Eigen::Index{0},
-      [&](Eigen::Index i, Eigen::Index& sum) {
-        const double x = p.position_m[i], depth = p.depth_m[i];
-        // | rather than ||: every test is evaluated, so there is no branch.
-        sum += !std::isfinite(x) | !std::isfinite(p.velocity_m_per_s[i]) | !std::isfinite(depth) |
-               !std::isfinite(p.acceleration_m_per_s2[i]) | !(depth > 0.0) | (left_wall & (x < 0.0)) |
-               (right_wall & (x > length));
-      },
-      std::plus<>{});
-  if (problems == 0) return;
-  // The first particle with a problem, as a serial scan finds it, for any number of threads.
-  const Eigen::Index first_bad = reduce_over_indices(
-      count, kParallelFromLightLoops, count,
-      [&](Eigen::Index i, Eigen::Index& first) {
-        if (i < first && problem(i) != nullptr) first = i;
-      },
-      [](Eigen::Index a, Eigen::Index b) { return std::min(a, b); });
-  if (first_bad < count) fail(first_bad, problem(first_bad));
+  const ChannelWalls walls{scene_.channel.left == BoundaryType::Wall, scene_.channel.right == BoundaryType::Wall,
+                           scene_.channel.length_m};
+  const Eigen::Index i = first_unphysical_particle(p, walls);
+  if (i == p.position_m.size()) return;
+  throw InstabilityError(fmt::format(
+      "unstable at t = {:.6g} s, step {}: particle {} near x = {:.6g} m {} (depth {:.6g} m, velocity {:.6g} m/s, "
+      "smoothing length {:.3g} m); try a smaller numerics.cfl or more artificial viscosity",
+      time_s_, stats_.steps, i, p.position_m[i], unphysical_state(p, i, walls), p.depth_m[i], p.velocity_m_per_s[i],
+      p.smoothing_length_m[i]));
 }
 
 void Simulation::advance_to(double end_time_s, const std::function<void(const Simulation&)>& on_step) {
   const double tiny = 1e-12 * std::max(1.0, end_time_s);
   while (time_s_ < end_time_s - tiny) {
     double dt = stable_time_step_s();
-    if (!(dt > 1e-12 * scene_.duration_s)) {
-      const Eigen::Index i = time_step_limiting_particle();
+    if (!(dt > 1e-12 * scene_.duration_s) || !std::isfinite(dt)) {
+      const Eigen::Index i = time_step_limiting_particle(particles_, scene_.gravity_m_per_s2);
       const ParticleSet& p = particles_;
       throw InstabilityError(fmt::format(
           "unstable at t = {:.6g} s, step {}: the time step fell to {:.3g} s, set by particle {} at x = {:.6g} m "

@@ -78,7 +78,6 @@ class Simulation {
   // The same, without building a second one: the step's own cloud with its fields brought up to date (the last
   // kick changed the velocities after the sums). Valid until the next step.
   const NeighbourCloud& current_cloud() const;
-  Eigen::Index time_step_limiting_particle() const;  // the particle with the smallest crossing time
   // The open end's buffer, or nullptr if that end is not open.
   const OpenEndBuffer* buffer(EndSide side) const;
   // The modules the scene attached (core/module_hook.hpp), and the flow as they see it now.
@@ -91,8 +90,7 @@ class Simulation {
   void restore_state(const CheckpointReader& checkpoint);
 
  private:
-  WallSet walls() const;                         // walls mirrored, free outfalls extended
-  double crossing_time_s(Eigen::Index i) const;  // l_i / (c_i + |u_i|): a wave's time to cross the kernel
+  WallSet walls() const;  // walls mirrored, free outfalls extended
   void step(double dt);
   void remove_outflow();
   void update_open_ends();

@@ -7,9 +7,11 @@
 // (sum_in_runs), so the answer is the same bits for any number of threads.
 #pragma once
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <vector>
 #ifdef _OPENMP
 #include <omp.h>
@@ -147,6 +149,67 @@ double sum_in_runs(Index count, std::size_t parallel_from, Term&& term) {
   double sum = 0.0;
   for (const double s : run_sums) sum += s;
   return sum;
+}
+
+// The least of value(k) for k = 0 .. count - 1 (infinity for none; a NaN is passed over, as by a serial scan with
+// <). Kept as kScanLanes running minima, one per residue of k, that the compiler runs in vector lanes: a single
+// running minimum is a chain of dependent compares, and a plain reduction's NaN rules keep GCC from splitting it.
+// 64 of them, not a vector's 8: GCC unrolls a loop of 8 and then leaves it scalar. A minimum is exact, so any
+// grouping, and any number of threads (runs of kSumRun, as sum_in_runs), gives the same bits.
+inline constexpr std::size_t kScanLanes = 64;
+template <class Index, class Value>
+double minimum_over_indices(Index count, std::size_t parallel_from, Value&& value) {
+  constexpr double none = std::numeric_limits<double>::infinity();
+  const auto minimum_of = [&](std::size_t begin, std::size_t end) {
+    std::array<double, kScanLanes> least;
+    least.fill(none);
+    std::size_t k = begin;
+    for (; k + kScanLanes <= end; k += kScanLanes)
+      for (std::size_t lane = 0; lane < kScanLanes; ++lane) {
+        const double v = value(static_cast<Index>(k + lane));
+        least[lane] = v < least[lane] ? v : least[lane];
+      }
+    for (; k < end; ++k) {
+      const double v = value(static_cast<Index>(k));
+      least[0] = v < least[0] ? v : least[0];
+    }
+    double result = none;
+    for (const double v : least) result = v < result ? v : result;
+    return result;
+  };
+  const std::size_t n = static_cast<std::size_t>(count);
+  if (!shared_among_threads(n, parallel_from)) return minimum_of(0, n);
+  const std::size_t runs = (n + kSumRun - 1) / kSumRun;
+  std::vector<double> run_minima(runs, none);
+  for_each_index(runs, 1,
+                 [&](std::size_t r) { run_minima[r] = minimum_of(r * kSumRun, std::min(n, (r + 1) * kSumRun)); });
+  double result = none;
+  for (const double v : run_minima) result = v < result ? v : result;
+  return result;
+}
+
+// Whether flagged(k) holds for any k = 0 .. count - 1, with every flag evaluated (flagged should have no branches):
+// the flags are or-ed in kScanLanes lanes, so the loop runs in vector lanes. For checks that nearly always find
+// nothing.
+template <class Index, class Flag>
+bool any_of_indices(Index count, std::size_t parallel_from, Flag&& flagged) {
+  const auto any_in = [&](std::size_t begin, std::size_t end) {
+    std::array<std::uint64_t, kScanLanes> any{};
+    std::size_t k = begin;
+    for (; k + kScanLanes <= end; k += kScanLanes)
+      for (std::size_t lane = 0; lane < kScanLanes; ++lane)
+        any[lane] |= static_cast<std::uint64_t>(flagged(static_cast<Index>(k + lane)));
+    for (; k < end; ++k) any[0] |= static_cast<std::uint64_t>(flagged(static_cast<Index>(k)));
+    std::uint64_t result = 0;
+    for (const std::uint64_t a : any) result |= a;
+    return result != 0;
+  };
+  const std::size_t n = static_cast<std::size_t>(count);
+  if (!shared_among_threads(n, parallel_from)) return any_in(0, n);
+  const std::size_t runs = (n + kSumRun - 1) / kSumRun;
+  std::vector<char> run_any(runs, 0);
+  for_each_index(runs, 1, [&](std::size_t r) { run_any[r] = any_in(r * kSumRun, std::min(n, (r + 1) * kSumRun)); });
+  return std::find(run_any.begin(), run_any.end(), 1) != run_any.end();
 }
 
 }  // namespace swesph

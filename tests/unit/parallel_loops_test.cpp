@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 namespace swesph {
@@ -55,6 +56,38 @@ TEST(SumInRuns, IsThePlainSumBelowOneRun) {
   double plain = 0.0;
   for (std::size_t k = 0; k < count; ++k) plain += term(k);
   EXPECT_EQ(sum_in_runs(count, 0, term), plain);
+}
+
+// The serial scan's minimum (the first NaN-free least value under <), for counts around the lanes and the runs,
+// with a NaN in every lane's way and the least value in the tail, for one thread and two.
+TEST(MinimumOverIndices, IsTheSerialScansMinimumPassingOverNaN) {
+  for (const std::size_t count : {std::size_t{0}, std::size_t{5}, kScanLanes, kScanLanes + 7, 3 * kSumRun + 77}) {
+    std::vector<double> value(count);
+    for (std::size_t k = 0; k < count; ++k)
+      value[k] = k % 13 == 3 ? std::nan("") : 1.0 + term(k) + static_cast<double>((k * 7919) % 1000);
+    if (count > 0) value[count - 1] = 0.5;  // the least, where only the tail loop reaches it
+    double expected = std::numeric_limits<double>::infinity();
+    for (const double v : value)
+      if (v < expected) expected = v;
+    for (const int threads : {1, 2}) {
+      const double least = with_threads(
+          threads, [&] { return minimum_over_indices(count, 0, [&](std::size_t k) { return value[k]; }); });
+      EXPECT_EQ(least, expected) << count << " indices, " << threads << " threads";
+    }
+  }
+}
+
+// True exactly when some flag is set, wherever it is: each lane, the tail and the last run.
+TEST(AnyOfIndices, FindsASingleFlagAnywhere) {
+  const std::size_t count = 2 * kSumRun + kScanLanes + 5;
+  for (const int threads : {1, 2}) {
+    EXPECT_FALSE(with_threads(threads, [&] { return any_of_indices(count, 0, [](std::size_t) { return false; }); }));
+    for (const std::size_t flagged : {std::size_t{0}, kScanLanes - 1, kSumRun + 17, count - 1}) {
+      EXPECT_TRUE(
+          with_threads(threads, [&] { return any_of_indices(count, 0, [&](std::size_t k) { return k == flagged; }); }))
+          << "flag at " << flagged << ", " << threads << " threads";
+    }
+  }
 }
 
 // Every index once per run, the threads' shares contiguous; from the second run on, shares of nearly equal time:
