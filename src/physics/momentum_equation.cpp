@@ -42,15 +42,29 @@ void accelerations(K kernel, ParticleSet& p, const NeighbourCloud& c, const Cros
       (!Rectangle && kForm == SurfaceGradient::SurfaceDatum) || kForm == SurfaceGradient::Difference;
   for (auto* column : {&pressure_factor, &wave_speed, &inverse_length, &spacing}) column->resize(n);
   if constexpr (kReadsSurface) surface.resize(n);
-  // Per-particle gathers: every result is the same for any number of threads.
-  for_each_index(n, kParallelFrom, [&](std::size_t j) {
-    const double area = c.wetted_area[j];
-    const double depth = c.depth_m[j];
-    pressure_factor[j] = g * section.hydrostatic_thrust_m3(depth, c.position_m[j]) / (c.grad_h_omega[j] * area * area);
-    wave_speed[j] = std::sqrt(g * depth);
-    inverse_length[j] = 1.0 / c.smoothing_length_m[j];
-    if constexpr (kReadsSurface) surface[j] = depth + c.bed_elevation_m[j];
-    spacing[j] = c.volume[j] / area;  // V_j / A_j, the particle's length (m)
+  // The rectangle's section by its own (final) type, so that its thrust is inlined and the gather below runs in
+  // vector lanes; prismatic_rectangle() holds for it alone (physics/cross_section.hpp).
+  const auto& shape = [&]() -> const auto& {
+    if constexpr (Rectangle)
+      return static_cast<const RectangularSection&>(section);
+    else
+      return section;
+  }
+  ();
+  // Per-entry gathers, each the same for any number of threads. In chunks, with a loop per column inside a chunk:
+  // each such loop runs in vector lanes, where one loop writing five columns, which GCC cannot prove apart from the
+  // ones it reads, ran one entry at a time (a ninth of a 2,000-particle run).
+  constexpr std::size_t kChunk = 256;
+  for_each_index((n + kChunk - 1) / kChunk, kParallelFrom / kChunk, [&](std::size_t chunk) {
+    const std::size_t begin = chunk * kChunk, end = std::min(n, begin + kChunk);
+    for (std::size_t j = begin; j < end; ++j)
+      pressure_factor[j] = g * shape.hydrostatic_thrust_m3(c.depth_m[j], c.position_m[j]) /
+                           (c.grad_h_omega[j] * c.wetted_area[j] * c.wetted_area[j]);
+    for (std::size_t j = begin; j < end; ++j) wave_speed[j] = std::sqrt(g * c.depth_m[j]);
+    for (std::size_t j = begin; j < end; ++j) inverse_length[j] = 1.0 / c.smoothing_length_m[j];
+    if constexpr (kReadsSurface)
+      for (std::size_t j = begin; j < end; ++j) surface[j] = c.depth_m[j] + c.bed_elevation_m[j];
+    for (std::size_t j = begin; j < end; ++j) spacing[j] = c.volume[j] / c.wetted_area[j];  // V_j / A_j (m)
   });
   // Absent table: no viscosity, nothing evaluated (kViscous is false).
   const MonaghanViscosity viscosity_model(terms.viscosity.value_or(ViscositySpec{}));
@@ -128,7 +142,7 @@ void accelerations(K kernel, ParticleSet& p, const NeighbourCloud& c, const Cros
       lanes.bed[b] = c.bed_elevation_m[i];
       // Only the rectangle's surface-datum masses read i's width (one value: the section is prismatic).
       lanes.width[b] =
-          Rectangle && kForm == SurfaceGradient::SurfaceDatum ? section.top_width_m(c.depth_m[i], lanes.x[b]) : 0.0;
+          Rectangle && kForm == SurfaceGradient::SurfaceDatum ? shape.top_width_m(c.depth_m[i], lanes.x[b]) : 0.0;
       lanes.pressure_factor[b] = pressure_factor[i];
       lanes.inverse_length[b] = inverse_length[i];
       lanes.wave_speed[b] = wave_speed[i];

@@ -81,11 +81,11 @@ void summation_pass(K kernel, ParticleSet& p, const NeighbourCloud& cloud, const
     if (lanes == 0) return;  // never (block < blocks); it tells GCC that every lane array below gets filled
     // The block's first iterate is summed for all its particles together, offset by offset (pair_block.hpp), and
     // its Newton step taken for all of them together too: those loops, free of branches, run in vector lanes and
-    // read a column per field. The few particles that need a second iterate take it one at a time. The arithmetic
-    // is the same either way, so are the bits.
+    // read a column per field; so are the later iterates, while enough of the block needs them (below). The
+    // arithmetic is the same either way, so are the bits.
     std::array<double, kBlock> xs, beds, widths{}, length_caps, areas, smoothing_lengths, inverse_lengths, sums{},
         sums_dl{}, next_areas, omegas;
-    std::array<char, kBlock> capped, converged;
+    std::array<char, kBlock> converged;
     std::array<IndexRange, kBlock> ranges;
     const std::size_t i0 = cloud.first_real + k0;
     for (std::size_t b = 0; b < lanes; ++b) {  // every lane, active or not: no branch
@@ -123,11 +123,6 @@ void summation_pass(K kernel, ParticleSet& p, const NeighbourCloud& cloud, const
         add_pair(j, xs[b], beds[b], widths[b], inverse_lengths[b], sums[b], sums_dl[b]);
       });
     }
-    for (std::size_t b = 0; b < lanes; ++b) {  // the first Newton step, every lane
-      capped[b] = smoothing_lengths[b] >= length_caps[b];
-      newton_step(areas[b], smoothing_lengths[b], sums[b], sums_dl[b], accept_step, next_areas[b], omegas[b],
-                  converged[b]);
-    }
     // An iterate's outcome: at the capped smoothing length the area is the plain sum there (Omega = 1), else the
     // Newton step's. True when the iteration ends.
     const auto settle = [&counts](bool at_cap, double sum, double next_area, double step_omega, char step_converged,
@@ -142,32 +137,66 @@ void summation_pass(K kernel, ParticleSet& p, const NeighbourCloud& cloud, const
       omega = step_omega;
       return step_converged != 0;
     };
+    // The Newton step of every lane at its iterate (lanes not iterating compute one too, unused: no branch), then
+    // the outcome of the lanes that are.
+    std::array<double, kBlock> area_now = areas, omega_now;
+    omega_now.fill(1.0);
+    std::array<char, kBlock> iterating;
+    for (std::size_t b = 0; b < lanes; ++b) iterating[b] = active[k0 + b];
+    std::size_t iterating_lanes = active_lanes;
+    const auto take_newton_steps = [&] {
+      for (std::size_t b = 0; b < lanes; ++b)
+        newton_step(area_now[b], smoothing_lengths[b], sums[b], sums_dl[b], accept_step, next_areas[b], omegas[b],
+                    converged[b]);
+      iterating_lanes = 0;
+      for (std::size_t b = 0; b < lanes; ++b) {
+        if (!iterating[b]) continue;
+        ++counts.newton_iterations;
+        iterating[b] = !settle(smoothing_lengths[b] >= length_caps[b], sums[b], next_areas[b], omegas[b], converged[b],
+                               area_now[b], omega_now[b]);
+        iterating_lanes += static_cast<std::size_t>(iterating[b]);
+      }
+    };
+    take_newton_steps();
+    // Later iterates, for the particles that need them: summed for the block together as the first was, while one
+    // lane in eight or more needs one (at a shock most do), else one particle at a time. The same arithmetic, so
+    // the same bits, either way.
+    for (int it = 1; it < settings.max_iterations && iterating_lanes > 0; ++it) {
+      for (std::size_t b = 0; b < lanes; ++b) {
+        smoothing_lengths[b] =
+            std::min(p.smoothing_constant[static_cast<Eigen::Index>(k0 + b)] / area_now[b], length_caps[b]);
+        inverse_lengths[b] = 1.0 / smoothing_lengths[b];
+        sums[b] = sums_dl[b] = 0.0;
+      }
+      if (8 * iterating_lanes < lanes) {
+        for (std::size_t b = 0; b < lanes; ++b) {
+          if (!iterating[b]) continue;
+          ranges[b] = range_within(x, xs[b], kernel_support_factor * smoothing_lengths[b], ranges[b]);
+          for (std::size_t j = ranges[b].begin; j < ranges[b].end; ++j)
+            add_pair(j, xs[b], beds[b], widths[b], inverse_lengths[b], sums[b], sums_dl[b]);
+        }
+      } else {
+        for (std::size_t b = 0; b < lanes; ++b)
+          radius[b] = iterating[b] ? kernel_support_factor * smoothing_lengths[b] : 0.0;
+        ranges_within_block(x, i0, lanes, radius, ranges);
+        OffsetWindow iterating_window;
+        for (std::size_t b = 0; b < lanes; ++b)
+          if (iterating[b]) iterating_window.include(b, i0 + b, ranges[b]);
+        for_each_offset(iterating_window, i0, x.size(), [&](std::size_t b, std::size_t j) {
+          add_pair(j, xs[b], beds[b], widths[b], inverse_lengths[b], sums[b], sums_dl[b]);
+        });
+      }
+      take_newton_steps();
+    }
     for (std::size_t b = 0; b < lanes; ++b) {
       const std::size_t k = k0 + b;
       if (!active[k]) continue;
       const auto i = static_cast<Eigen::Index>(k);
-      const double previous_area = areas[b];
-      ++counts.newton_iterations;
-      double area, omega;
-      bool done = settle(capped[b], sums[b], next_areas[b], omegas[b], converged[b], area, omega);
-      // Later iterates, for the few particles that need them, one at a time.
-      for (int it = 1; it < settings.max_iterations && !done; ++it) {
-        const double smoothing_length_m = std::min(p.smoothing_constant[i] / area, length_caps[b]);
-        ranges[b] = range_within(x, xs[b], kernel_support_factor * smoothing_length_m, ranges[b]);
-        double sum = 0.0, sum_dl = 0.0;
-        for (std::size_t j = ranges[b].begin; j < ranges[b].end; ++j)
-          add_pair(j, xs[b], beds[b], widths[b], 1.0 / smoothing_length_m, sum, sum_dl);
-        ++counts.newton_iterations;
-        double next, step_omega;
-        char step_converged;
-        newton_step(area, smoothing_length_m, sum, sum_dl, accept_step, next, step_omega, step_converged);
-        done = settle(smoothing_length_m >= length_caps[b], sum, next, step_omega, step_converged, area, omega);
-      }
-      if (!done) ++counts.unconverged;
-      changed[k] = std::abs(area - previous_area) > settings.relative_tolerance * previous_area;
-      p.wetted_area[i] = area;
-      p.smoothing_length_m[i] = std::min(p.smoothing_constant[i] / area, length_caps[b]);
-      p.grad_h_omega[i] = omega;
+      if (iterating[b]) ++counts.unconverged;
+      changed[k] = std::abs(area_now[b] - areas[b]) > settings.relative_tolerance * areas[b];
+      p.wetted_area[i] = area_now[b];
+      p.smoothing_length_m[i] = std::min(p.smoothing_constant[i] / area_now[b], length_caps[b]);
+      p.grad_h_omega[i] = omega_now[b];
     }
   };
   // Shared among threads by the blocks' times on the last step (physics/parallel_loops.hpp). Each block's counts
