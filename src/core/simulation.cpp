@@ -56,7 +56,7 @@ Simulation::Simulation(Scene scene)
   open_buffer(scene_.channel.right, EndSide::Right, right_buffer_, right_incoming_invariant_);
   update_open_ends();
   compute_rates();
-  ledger_.initial = ledger_.current = total_volume();
+  ledger_.initial = total_volume();
   for (const ModuleTable& table : scene_.modules) {
     const ModuleDescriptor* module = find_module(table.table);
     if (module == nullptr) throw std::logic_error("scene names module [" + table.table + "], which is not registered");
@@ -77,9 +77,15 @@ FlowView Simulation::flow_state() const {
   return FlowView{particles_, cloud_, *section_, bathymetry_, scene_, time_s_};
 }
 
+VolumeLedger Simulation::ledger() const {
+  VolumeLedger books = ledger_;
+  books.current = total_volume();
+  return books;
+}
+
 double Simulation::total_volume() const {
-  // Summed every step for the ledger, so shared among threads for large sets; Kahan-free is enough: a plain sum of
-  // positive volumes is good to ~N 1e-16 relative.
+  // Shared among threads for large sets; Kahan-free is enough: a plain sum of positive volumes is good to ~N 1e-16
+  // relative.
   return sum_in_runs(particles_.volume.size(), kParallelFromLightLoops,
                      [&](Eigen::Index i) { return particles_.volume[i]; });
 }
@@ -155,8 +161,13 @@ void Simulation::compute_rates() {
   stats_.capped_particles += s.capped_particles;
   stats_.unconverged_summations += s.unconverged;
   const Eigen::Index count = particles_.wetted_area.size();
-  for_each_index(count, kParallelFromLightLoops, [&](Eigen::Index i) {
-    particles_.depth_m[i] = section_->depth_m(particles_.wetted_area[i], particles_.position_m[i]);
+  // In runs of 256: one call to the section a run, whose own loop (the rectangle's) runs in vector lanes.
+  constexpr Eigen::Index kRun = 256;
+  for_each_index((count + kRun - 1) / kRun, kParallelFromLightLoops / kRun, [&](Eigen::Index run) {
+    const Eigen::Index begin = run * kRun;
+    const auto length = static_cast<std::size_t>(std::min(kRun, count - begin));
+    section_->depths_m({particles_.wetted_area.data() + begin, length}, {particles_.position_m.data() + begin, length},
+                       {particles_.depth_m.data() + begin, length});
   });
   refresh_ghost_fields(cloud, particles_);
   compute_accelerations(particles_, cloud, kernel_, *section_,
@@ -290,7 +301,6 @@ void Simulation::advance_to(double end_time_s, const std::function<void(const Si
     else if (time_s_ + 1.5 * dt > end_time_s)
       dt = 0.5 * (end_time_s - time_s_);
     step(dt);
-    ledger_.current = total_volume();
     check_state();
     if (on_step) on_step(*this);
   }
@@ -330,7 +340,8 @@ void Simulation::save_state(CheckpointWriter& checkpoint) const {
   checkpoint.put("time_s", time_s_);
   checkpoint.put("left_incoming_invariant", left_incoming_invariant_);
   checkpoint.put("right_incoming_invariant", right_incoming_invariant_);
-  for_each_counter(ledger_, stats_, [&](const std::string& name, const auto& value) {
+  const VolumeLedger books = ledger();
+  for_each_counter(books, stats_, [&](const std::string& name, const auto& value) {
     if constexpr (std::is_same_v<std::decay_t<decltype(value)>, double>)
       checkpoint.put(name, value);
     else

@@ -70,7 +70,9 @@ class Simulation {
   double bed_elevation_m(double x_m) const;
   bool bed_moves() const { return bed_moves_; }
   double time_s() const { return time_s_; }
-  const VolumeLedger& ledger() const { return ledger_; }
+  // The volume books now; `current` is the particles' total volume, summed when asked (not every step: the
+  // volumes change only as particles enter and leave).
+  VolumeLedger ledger() const;
   const RunStats& stats() const { return stats_; }
   double stable_time_step_s() const;
   // The particles with their ghosts (sorted, ghost fields filled), as the sums see them: for output.
@@ -111,7 +113,7 @@ class Simulation {
   std::optional<OpenEndBuffer> left_buffer_, right_buffer_;
   double left_incoming_invariant_ = 0.0, right_incoming_invariant_ = 0.0;  // R_in at t = 0, for free ends
   double time_s_ = 0.0;
-  VolumeLedger ledger_;
+  VolumeLedger ledger_;  // its `current` is not kept up to date: ledger() sums it
   RunStats stats_;
   std::vector<std::unique_ptr<StepHook>> modules_;  // empty unless the case has a module's table
   bool bed_moves_ = false;                          // some module moves the bed

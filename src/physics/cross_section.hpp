@@ -7,7 +7,9 @@
 // rectangle's own formula (prismatic_rectangle()); every other section goes through area_m2 and
 // hydrostatic_thrust_m3 at i's position.
 #pragma once
+#include <cstddef>
 #include <memory>
+#include <span>
 
 #include "scene/scene.hpp"
 
@@ -18,6 +20,10 @@ class CrossSection {
   virtual ~CrossSection() = default;
   virtual double area_m2(double depth_m, double x_m) const = 0;
   virtual double depth_m(double area_m2, double x_m) const = 0;
+  // depth_m for each entry: one call for a run of particles, so that a section's own loop can run in vector lanes.
+  virtual void depths_m(std::span<const double> area_m2, std::span<const double> x_m, std::span<double> depth) const {
+    for (std::size_t k = 0; k < depth.size(); ++k) depth[k] = depth_m(area_m2[k], x_m[k]);
+  }
   virtual double wetted_perimeter_m(double depth_m, double x_m) const = 0;
   virtual double top_width_m(double depth_m, double x_m) const = 0;
   // First moment of area about the surface, I1 = integral of (d - y) b(y) dy (m^3): pressure = g I1.
@@ -44,6 +50,9 @@ class RectangularSection final : public CrossSection {
   RectangularSection(double width_m, bool side_walls) : width_m_(width_m), side_walls_(side_walls) {}
   double area_m2(double depth, double) const override { return width_m_ * depth; }
   double depth_m(double area, double) const override { return area / width_m_; }
+  void depths_m(std::span<const double> area, std::span<const double>, std::span<double> depth) const override {
+    for (std::size_t k = 0; k < depth.size(); ++k) depth[k] = area[k] / width_m_;
+  }
   double wetted_perimeter_m(double depth, double) const override {
     return side_walls_ ? width_m_ + 2.0 * depth : width_m_;
   }
