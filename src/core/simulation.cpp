@@ -188,8 +188,16 @@ void Simulation::step(double dt) {
     each_particle([&](Eigen::Index i) { p.velocity_m_per_s[i] += 0.5 * dt * p.acceleration_m_per_s2[i]; });
     if (friction_) friction_->apply(p, *section_, 0.5 * dt);
   };
-  kick();
-  each_particle([&](Eigen::Index i) { p.position_m[i] += dt * p.velocity_m_per_s[i]; });
+  // Kick and drift: one loop where no friction comes between them (a thread start and join fewer a step).
+  if (friction_) {
+    kick();
+    each_particle([&](Eigen::Index i) { p.position_m[i] += dt * p.velocity_m_per_s[i]; });
+  } else {
+    each_particle([&](Eigen::Index i) {
+      p.velocity_m_per_s[i] += 0.5 * dt * p.acceleration_m_per_s2[i];
+      p.position_m[i] += dt * p.velocity_m_per_s[i];
+    });
+  }
   remove_outflow();
   std::size_t entered_here = 0;
   for (auto* b : {&left_buffer_, &right_buffer_}) {

@@ -1,6 +1,7 @@
 #include "physics/ghost_walls.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <stdexcept>
 #include <string>
@@ -150,27 +151,37 @@ void build_neighbour_cloud(const ParticleSet& p, const WallSet& walls, Neighbour
 
 void refresh_ghost_fields(NeighbourCloud& c, const ParticleSet& p) {
   const std::size_t end_of_real = c.first_real + c.real_count;
-  const auto fill = [&](std::vector<double>& out, const Eigen::ArrayXd& column, bool is_velocity) {
-    out.resize(c.size());  // keeps the buffer entries' fields, set when the cloud was built
-    // The real particles are one block in their own order; only the ghosts need their source looked up.
-    double* real_block = out.data() + c.first_real;
-    for_each_index(static_cast<Eigen::Index>(c.real_count), kParallelFromLightLoops,
-                   [&](Eigen::Index i) { real_block[i] = column[i]; });
+  struct Field {
+    std::vector<double>& out;
+    const Eigen::ArrayXd& column;
+    bool is_velocity;
+  };
+  const std::array<Field, 6> fields{{{c.velocity_m_per_s, p.velocity_m_per_s, true},
+                                     {c.wetted_area, p.wetted_area, false},
+                                     {c.depth_m, p.depth_m, false},
+                                     {c.smoothing_length_m, p.smoothing_length_m, false},
+                                     {c.grad_h_omega, p.grad_h_omega, false},
+                                     {c.bed_elevation_m, p.bed_elevation_m, false}}};
+  for (const Field& f : fields) f.out.resize(c.size());  // keeps the buffer entries' fields, set at the build
+  // The real particles are one block in their own order, copied on the threads in runs, every field in one
+  // parallel loop (one loop per field was six thread starts and joins a step); only the ghosts need their source
+  // looked up.
+  constexpr std::size_t kRun = 1024;
+  const std::size_t runs = (c.real_count + kRun - 1) / kRun;
+  for_each_index(runs, kParallelFromLightLoops / kRun, [&](std::size_t r) {
+    const std::size_t begin = r * kRun, length = std::min(kRun, c.real_count - begin);
+    for (const Field& f : fields) std::copy_n(f.column.data() + begin, length, f.out.data() + c.first_real + begin);
+  });
+  for (const Field& f : fields) {
     const auto ghosts = [&](std::size_t from, std::size_t to) {
       for (std::size_t k = from; k < to; ++k) {
         if (c.source[k] == NeighbourCloud::kBufferEntry) continue;
-        out[k] = column[static_cast<Eigen::Index>(c.source[k])] * (is_velocity ? c.velocity_sign[k] : 1.0);
+        f.out[k] = f.column[static_cast<Eigen::Index>(c.source[k])] * (f.is_velocity ? c.velocity_sign[k] : 1.0);
       }
     };
     ghosts(0, c.first_real);
     ghosts(end_of_real, c.size());
-  };
-  fill(c.velocity_m_per_s, p.velocity_m_per_s, true);
-  fill(c.wetted_area, p.wetted_area, false);
-  fill(c.depth_m, p.depth_m, false);
-  fill(c.smoothing_length_m, p.smoothing_length_m, false);
-  fill(c.grad_h_omega, p.grad_h_omega, false);
-  fill(c.bed_elevation_m, p.bed_elevation_m, false);
+  }
 }
 
 }  // namespace swesph
