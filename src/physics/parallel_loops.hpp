@@ -22,10 +22,12 @@ namespace swesph {
 // Particle loops are shared among OpenMP threads only from this many particles on: below it, starting the threads
 // costs more than they save.
 inline constexpr std::size_t kParallelFrom = 4096;
-// The same for the light loops (a few operations per particle: time step, checks, depth from area, ranges):
-// below this, a parallel region's start-up costs more than the loop (measured: 8,000 particles, 2 threads,
-// 3.8 s with these loops serial, 4.2 s with them shared from 4,096).
-inline constexpr std::size_t kParallelFromLightLoops = 65536;
+// The same for the light loops (a few operations per particle: time step, checks, depth from area, ranges). Shared
+// from the same count: a light loop left on one thread leaves its results in that core's cache, and the next
+// shared loop reads half of them from the other core. 8,000 particles, 2 threads, the 6 s scene: 1.537 s with these
+// loops serial below 65,536, 1.352 s with them shared from 4,096 (before the heavy loops ran in vector lanes it was
+// the other way: 3.8 s serial, 4.2 s shared).
+inline constexpr std::size_t kParallelFromLightLoops = kParallelFrom;
 
 // Whether a loop over `count` indices, worth sharing from `parallel_from` on, runs on several threads.
 inline bool shared_among_threads(std::size_t count, std::size_t parallel_from) {
