@@ -10,8 +10,9 @@
 
 namespace swesph {
 
-inline double crossing_time_s(const ParticleSet& p, double gravity_m_per_s2, Eigen::Index i) {
-  return p.smoothing_length_m[i] / (std::sqrt(gravity_m_per_s2 * p.depth_m[i]) + std::abs(p.velocity_m_per_s[i]));
+inline double crossing_time_s(double smoothing_length_m, double depth_m, double velocity_m_per_s,
+                              double gravity_m_per_s2) {
+  return smoothing_length_m / (std::sqrt(gravity_m_per_s2 * depth_m) + std::abs(velocity_m_per_s));
 }
 
 // min_i t_i over the particles (infinity for none; a NaN t_i is passed over). Exact, so the same bits for any
