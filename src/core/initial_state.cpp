@@ -100,19 +100,30 @@ ParticleSet place_particles(const Scene& scene, const CrossSection& section,
 
   ParticleSet p;
   p.resize(n);
-  // Shares of kShare particles, each walking the cumulative forward from the run where its first particle lies:
-  // for particle i the first cell whose cumulative at its end reaches the target, and the cumulative at that
-  // cell's start (the same cells and bits whichever share or thread finds them).
-  constexpr std::size_t kShare = 1024;
-  for_each_index((n + kShare - 1) / kShare, kEveryIndexIsHeavy, [&](std::size_t share) {
-    const std::size_t first = share * kShare, last = std::min(n, first + kShare);
-    const auto target_of = [&](std::size_t i) {
-      return (static_cast<double>(i) + 0.5) * total / static_cast<double>(n);
-    };
-    const auto r0 = static_cast<std::size_t>(
-        std::lower_bound(before_run.begin() + 1, before_run.end(), target_of(first)) - (before_run.begin() + 1));
-    std::size_t cell_end = std::min(r0, runs) * kRun;
-    double before = before_run[std::min(r0, runs)], after = before, in_run = 0.0;
+  // Each run of cells places the particles whose targets its cumulative reaches, walking its own cells once: for
+  // particle i the first cell whose cumulative at its end reaches the target, and the cumulative at that cell's
+  // start (the same cells and bits whichever run or thread finds them). Shared by runs, not by particles: the
+  // particles are dense where the water is deep, so equal counts of particles were unequal counts of cells (at
+  // 1,000,000 particles in the dam break the second thread walked most of the channel).
+  const auto target_of = [&](std::size_t i) { return (static_cast<double>(i) + 0.5) * total / static_cast<double>(n); };
+  // The first particle whose target lies beyond cumulative c (n if none): targets rise with i.
+  const auto first_beyond = [&](double c) {
+    std::size_t low = 0, high = n;
+    while (low < high) {
+      const std::size_t middle = low + (high - low) / 2;
+      if (target_of(middle) > c)
+        high = middle;
+      else
+        low = middle + 1;
+    }
+    return low;
+  };
+  for_each_index(runs, kEveryIndexIsHeavy, [&](std::size_t r) {
+    // Run r holds the targets in (before_run[r], before_run[r + 1]]; the first run also those at or below 0.
+    const std::size_t first = r == 0 ? 0 : first_beyond(before_run[r]);
+    const std::size_t last = r + 1 == runs ? n : first_beyond(before_run[r + 1]);
+    std::size_t cell_end = r * kRun;
+    double before = before_run[r], after = before, in_run = 0.0;
     for (std::size_t i = first; i < last; ++i) {
       const auto e = static_cast<Eigen::Index>(i);
       const double target = target_of(i);
