@@ -139,10 +139,14 @@ void summation_pass(K kernel, ParticleSet& p, const NeighbourCloud& cloud, const
     };
     // The Newton step of every lane at its iterate (lanes not iterating compute one too, unused: no branch), then
     // the outcome of the lanes that are.
-    std::array<double, kBlock> area_now = areas, omega_now;
-    omega_now.fill(1.0);
+    std::array<double, kBlock> area_now,
+        omega_now;  // each lane's iterate (a partial block's lanes beyond `lanes` unset)
     std::array<char, kBlock> iterating;
-    for (std::size_t b = 0; b < lanes; ++b) iterating[b] = active[k0 + b];
+    for (std::size_t b = 0; b < lanes; ++b) {
+      area_now[b] = areas[b];
+      omega_now[b] = 1.0;
+      iterating[b] = active[k0 + b];
+    }
     std::size_t iterating_lanes = active_lanes;
     const auto take_newton_steps = [&] {
       for (std::size_t b = 0; b < lanes; ++b)
