@@ -5,6 +5,7 @@
 #include <cassert>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "physics/kernel.hpp"
 #include "physics/neighbour_search.hpp"
@@ -12,6 +13,19 @@
 
 namespace swesph {
 namespace {
+
+// The particle fields the cloud carries for every entry (its own positions, volumes and signs aside), the cloud's
+// column beside the particles': built with the cloud for buffer entries, refreshed each step for the rest. The
+// velocity comes first: a ghost's is mirrored.
+using CarriedField = std::pair<std::vector<double> NeighbourCloud::*, Eigen::ArrayXd ParticleSet::*>;
+constexpr std::array<CarriedField, 6> kCarriedFields{{
+    {&NeighbourCloud::velocity_m_per_s, &ParticleSet::velocity_m_per_s},
+    {&NeighbourCloud::wetted_area, &ParticleSet::wetted_area},
+    {&NeighbourCloud::depth_m, &ParticleSet::depth_m},
+    {&NeighbourCloud::smoothing_length_m, &ParticleSet::smoothing_length_m},
+    {&NeighbourCloud::grad_h_omega, &ParticleSet::grad_h_omega},
+    {&NeighbourCloud::bed_elevation_m, &ParticleSet::bed_elevation_m},
+}};
 
 // Real particle i needs a ghost if some real k interacts with it across the wall:
 // (x_i - x_w) + (x_k - x_w) < 2 max(l_i, l_k). With l_wall = max l over particles whose own support
@@ -134,35 +148,19 @@ void build_neighbour_cloud(const ParticleSet& p, const WallSet& walls, Neighbour
   }
   assert(at == total);
   if (buffer_blocks.empty()) return;  // the ghosts' fields come with refresh_ghost_fields()
-  const auto copy = [&](std::vector<double>& out, const Eigen::ArrayXd ParticleSet::*column) {
+  for (const auto& [cloud_column, column] : kCarriedFields) {
+    std::vector<double>& out = c.*cloud_column;
     out.assign(c.size(), 0.0);
     for (const BufferBlock& block : buffer_blocks) {
       const Eigen::ArrayXd& values = block.particles->*column;
       std::copy(values.begin(), values.end(), out.begin() + static_cast<std::ptrdiff_t>(block.first));
     }
-  };
-  copy(c.velocity_m_per_s, &ParticleSet::velocity_m_per_s);
-  copy(c.wetted_area, &ParticleSet::wetted_area);
-  copy(c.depth_m, &ParticleSet::depth_m);
-  copy(c.smoothing_length_m, &ParticleSet::smoothing_length_m);
-  copy(c.grad_h_omega, &ParticleSet::grad_h_omega);
-  copy(c.bed_elevation_m, &ParticleSet::bed_elevation_m);
+  }
 }
 
 void refresh_ghost_fields(NeighbourCloud& c, const ParticleSet& p) {
   const std::size_t end_of_real = c.first_real + c.real_count;
-  struct Field {
-    std::vector<double>& out;
-    const Eigen::ArrayXd& column;
-    bool is_velocity;
-  };
-  const std::array<Field, 6> fields{{{c.velocity_m_per_s, p.velocity_m_per_s, true},
-                                     {c.wetted_area, p.wetted_area, false},
-                                     {c.depth_m, p.depth_m, false},
-                                     {c.smoothing_length_m, p.smoothing_length_m, false},
-                                     {c.grad_h_omega, p.grad_h_omega, false},
-                                     {c.bed_elevation_m, p.bed_elevation_m, false}}};
-  for (const Field& f : fields) f.out.resize(c.size());  // keeps the buffer entries' fields, set at the build
+  for (const auto& field : kCarriedFields) (c.*field.first).resize(c.size());  // keeps the buffer entries' fields
   // The real particles are one block in their own order, copied on the threads in runs, every field in one
   // parallel loop (one loop per field was six thread starts and joins a step); only the ghosts need their source
   // looked up.
@@ -170,13 +168,17 @@ void refresh_ghost_fields(NeighbourCloud& c, const ParticleSet& p) {
   const std::size_t runs = (c.real_count + kRun - 1) / kRun;
   for_each_index(runs, kParallelFromLightLoops / kRun, [&](std::size_t r) {
     const std::size_t begin = r * kRun, length = std::min(kRun, c.real_count - begin);
-    for (const Field& f : fields) std::copy_n(f.column.data() + begin, length, f.out.data() + c.first_real + begin);
+    for (const auto& [cloud_column, column] : kCarriedFields)
+      std::copy_n((p.*column).data() + begin, length, (c.*cloud_column).data() + c.first_real + begin);
   });
-  for (const Field& f : fields) {
+  for (const auto& [cloud_column, column] : kCarriedFields) {
+    std::vector<double>& out = c.*cloud_column;
+    const Eigen::ArrayXd& values = p.*column;
+    const bool is_velocity = cloud_column == &NeighbourCloud::velocity_m_per_s;
     const auto ghosts = [&](std::size_t from, std::size_t to) {
       for (std::size_t k = from; k < to; ++k) {
         if (c.source[k] == NeighbourCloud::kBufferEntry) continue;
-        f.out[k] = f.column[static_cast<Eigen::Index>(c.source[k])] * (f.is_velocity ? c.velocity_sign[k] : 1.0);
+        out[k] = values[static_cast<Eigen::Index>(c.source[k])] * (is_velocity ? c.velocity_sign[k] : 1.0);
       }
     };
     ghosts(0, c.first_real);

@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <vector>
 #ifdef _OPENMP
@@ -134,60 +135,58 @@ T reduce_over_indices(Index count, std::size_t parallel_from, T identity, Body&&
   return result;
 }
 
-// The sum of term(k) for k = 0 .. count - 1 in fixed runs of kSumRun indices: each run summed in order, then the
-// runs' sums in order. The grouping depends on count alone, so the sum is the same bits for any number of threads
-// (a plain reduction's would depend on where the threads' shares begin); below one run it is the serial loop's sum.
+// run(begin, end) over the fixed runs [r kSumRun, (r + 1) kSumRun) of count indices, on the threads when count is
+// worth sharing (a run each), folded in run order: combine(... combine(combine(identity, run_0), run_1) ...). The
+// grouping depends on count alone, so a fold that rounds (a sum of doubles) gives the same bits for any number of
+// threads, where a plain reduction's would depend on where the threads' shares begin.
 inline constexpr std::size_t kSumRun = 4096;
+template <class T, class Run, class Combine>
+T fold_in_runs(std::size_t count, std::size_t parallel_from, T identity, Run&& run, Combine&& combine) {
+  const std::size_t runs = (count + kSumRun - 1) / kSumRun;
+  std::vector<T> run_results(runs, identity);
+  const std::size_t share_runs_from = count > parallel_from ? 1 : runs;  // worth sharing as a whole, or not at all
+  for_each_index(runs, share_runs_from,
+                 [&](std::size_t r) { run_results[r] = run(r * kSumRun, std::min(count, (r + 1) * kSumRun)); });
+  T result = identity;
+  for (const T& r : run_results) result = combine(result, r);
+  return result;
+}
+
+// The sum of term(k) for k = 0 .. count - 1: each run of kSumRun summed in order, then the runs' sums in order
+// (fold_in_runs). Below one run it is the serial loop's sum.
 template <class Index, class Term>
 double sum_in_runs(Index count, std::size_t parallel_from, Term&& term) {
-  const std::size_t n = static_cast<std::size_t>(count), runs = (n + kSumRun - 1) / kSumRun;
-  std::vector<double> run_sums(runs, 0.0);
-  const std::size_t share_runs_from = n > parallel_from ? 1 : runs;  // worth sharing as a whole, or not at all
-  for_each_index(runs, share_runs_from, [&](std::size_t r) {
-    double run_sum = 0.0;
-    for (std::size_t k = r * kSumRun; k < std::min(n, (r + 1) * kSumRun); ++k) run_sum += term(static_cast<Index>(k));
-    run_sums[r] = run_sum;
-  });
-  double sum = 0.0;
-  for (const double s : run_sums) sum += s;
-  return sum;
+  const auto run_sum = [&](std::size_t begin, std::size_t end) {
+    double sum = 0.0;
+    for (std::size_t k = begin; k < end; ++k) sum += term(static_cast<Index>(k));
+    return sum;
+  };
+  return fold_in_runs(static_cast<std::size_t>(count), parallel_from, 0.0, run_sum, std::plus<>{});
 }
 
 // The least of value(k) for k = 0 .. count - 1 (infinity for none; a NaN is passed over, as by a serial scan with
-// <). Kept as kScanLanes running minima, one per residue of k, that the compiler runs in vector lanes: a single
-// running minimum is a chain of dependent compares, and a plain reduction's NaN rules keep GCC from splitting it.
-// 64 of them, not a vector's 8: GCC unrolls a loop of 8 and then leaves it scalar. A minimum is exact, so any
-// grouping, and any number of threads (runs of kSumRun, as sum_in_runs), gives the same bits.
+// <). Each run keeps kScanLanes running minima, one per residue of k, that the compiler runs in vector lanes: a
+// single running minimum is a chain of dependent compares, and a plain reduction's NaN rules keep GCC from
+// splitting it. 64 of them, not a vector's 8: GCC unrolls a loop of 8 and then leaves it scalar. A minimum is exact,
+// so any grouping, and any number of threads, gives the same bits.
 inline constexpr std::size_t kScanLanes = 64;
 template <class Index, class Value>
 double minimum_over_indices(Index count, std::size_t parallel_from, Value&& value) {
   constexpr double none = std::numeric_limits<double>::infinity();
-  const auto minimum_of = [&](std::size_t begin, std::size_t end) {
+  const auto lesser = [](double a, double b) { return b < a ? b : a; };
+  const auto run_minimum = [&](std::size_t begin, std::size_t end) {
     std::array<double, kScanLanes> least;
     least.fill(none);
     std::size_t k = begin;
     for (; k + kScanLanes <= end; k += kScanLanes)
-      for (std::size_t lane = 0; lane < kScanLanes; ++lane) {
-        const double v = value(static_cast<Index>(k + lane));
-        least[lane] = v < least[lane] ? v : least[lane];
-      }
-    for (; k < end; ++k) {
-      const double v = value(static_cast<Index>(k));
-      least[0] = v < least[0] ? v : least[0];
-    }
+      for (std::size_t lane = 0; lane < kScanLanes; ++lane)
+        least[lane] = lesser(least[lane], value(static_cast<Index>(k + lane)));
+    for (; k < end; ++k) least[0] = lesser(least[0], value(static_cast<Index>(k)));
     double result = none;
-    for (const double v : least) result = v < result ? v : result;
+    for (const double v : least) result = lesser(result, v);
     return result;
   };
-  const std::size_t n = static_cast<std::size_t>(count);
-  if (!shared_among_threads(n, parallel_from)) return minimum_of(0, n);
-  const std::size_t runs = (n + kSumRun - 1) / kSumRun;
-  std::vector<double> run_minima(runs, none);
-  for_each_index(runs, 1,
-                 [&](std::size_t r) { run_minima[r] = minimum_of(r * kSumRun, std::min(n, (r + 1) * kSumRun)); });
-  double result = none;
-  for (const double v : run_minima) result = v < result ? v : result;
-  return result;
+  return fold_in_runs(static_cast<std::size_t>(count), parallel_from, none, run_minimum, lesser);
 }
 
 // Whether flagged(k) holds for any k = 0 .. count - 1, with every flag evaluated (flagged should have no branches):
@@ -195,7 +194,7 @@ double minimum_over_indices(Index count, std::size_t parallel_from, Value&& valu
 // nothing.
 template <class Index, class Flag>
 bool any_of_indices(Index count, std::size_t parallel_from, Flag&& flagged) {
-  const auto any_in = [&](std::size_t begin, std::size_t end) {
+  const auto run_any = [&](std::size_t begin, std::size_t end) {
     std::array<std::uint64_t, kScanLanes> any{};
     std::size_t k = begin;
     for (; k + kScanLanes <= end; k += kScanLanes)
@@ -204,14 +203,9 @@ bool any_of_indices(Index count, std::size_t parallel_from, Flag&& flagged) {
     for (; k < end; ++k) any[0] |= static_cast<std::uint64_t>(flagged(static_cast<Index>(k)));
     std::uint64_t result = 0;
     for (const std::uint64_t a : any) result |= a;
-    return result != 0;
+    return result;
   };
-  const std::size_t n = static_cast<std::size_t>(count);
-  if (!shared_among_threads(n, parallel_from)) return any_in(0, n);
-  const std::size_t runs = (n + kSumRun - 1) / kSumRun;
-  std::vector<char> run_any(runs, 0);
-  for_each_index(runs, 1, [&](std::size_t r) { run_any[r] = any_in(r * kSumRun, std::min(n, (r + 1) * kSumRun)); });
-  return std::find(run_any.begin(), run_any.end(), 1) != run_any.end();
+  return fold_in_runs(static_cast<std::size_t>(count), parallel_from, std::uint64_t{0}, run_any, std::bit_or<>{}) != 0;
 }
 
 }  // namespace swesph
